@@ -1,17 +1,26 @@
 // `occusim plot RUNDIR [RUNDIR...] [-o DIR]`: draws the figures of plots.json with gnuplot (Debian
 // gnuplot-nox; scripts/setup.sh installs it), one SVG (or PNG) per plot. With several run
 // directories each figure overlays the runs (legend = each run's title), e.g. lap belt against
-// lap and shoulder belt. gnuplot's scripts and data go to a temporary directory, removed after.
+// lap and shoulder belt. gnuplot's scripts and data go to a temporary directory, removed after;
+// gnuplot is spawned with an argument vector (no shell), and every text of plots.json reaches its
+// script only as a single-quoted string (output::gnuplot_quote; docs/reliability.md).
 // The gnuplot program is `gnuplot` on PATH, or $OCCUSIM_GNUPLOT.
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
 
 #include "cli.hpp"
+#include "occusim/io/files.hpp"
+#include "occusim/io/text.hpp"
 #include "occusim/output/gnuplot_script.hpp"
 #include "occusim/output/run_reader.hpp"
 
@@ -42,34 +51,39 @@ struct TempDir {
   }
 };
 
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
-}
-
 std::string gnuplot_program() {
   const char* env = std::getenv("OCCUSIM_GNUPLOT");
   return env && *env ? env : "gnuplot";
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// Runs gnuplot on the script; throws with gnuplot's own messages when it fails or is missing.
+// Runs PROGRAM SCRIPT with an argument vector (posix_spawnp: no shell ever sees a name or a
+// text), stdin from /dev/null, stdout and stderr into LOG; throws with gnuplot's own messages when
+// it fails or is missing.
 void run_gnuplot(const fs::path& script, const fs::path& log) {
   const std::string prog = gnuplot_program();
-  const std::string cmd = "'" + prog + "' '" + script.string() + "' >'" + log.string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  const int code = status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  if (code == 0) return;
-  if (code == 127)
-    throw std::runtime_error("cannot run gnuplot (\"" + prog + "\" not found): install it with `apt-get install "
-                             "gnuplot-nox` (scripts/setup.sh does), or set OCCUSIM_GNUPLOT to its path");
-  throw std::runtime_error("gnuplot failed (exit code " + std::to_string(code) + ") on " + script.filename().string() +
-                           ":\n" + read_text(log));
+  std::string script_arg = script.string();
+  std::vector<char*> argv{const_cast<char*>(prog.c_str()), script_arg.data(), nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int err = ::posix_spawnp(&pid, prog.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err == ENOENT || err == EACCES || err == ENOEXEC)
+    throw std::runtime_error("cannot run gnuplot (\"" + prog + "\": " + std::strerror(err) +
+                             "): install it with `apt-get install gnuplot-nox` (scripts/setup.sh does), or set "
+                             "OCCUSIM_GNUPLOT to its path");
+  if (err != 0) throw std::runtime_error("cannot run gnuplot (\"" + prog + "\"): " + std::strerror(err));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(io::errno_message("waiting for gnuplot"));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  const std::string how = WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
+                                            : "signal " + std::to_string(WTERMSIG(status));
+  throw std::runtime_error("gnuplot failed (" + how + ") on " + script.filename().string() + ":\n" +
+                           io::printable(io::read_regular_file(log.string(), io::kMaxDataBytes)));
 }
 
 // Every plot name of the runs, first seen first (the first run's order, then any others').
@@ -94,19 +108,23 @@ int plot(const PlotArgs& a) {
   const fs::path out = a.outdir.empty() ? fs::path(a.runs[0]) : fs::path(a.outdir);
   fs::create_directories(out);
   const auto format = a.format == "png" ? output::FigureFormat::Png : output::FigureFormat::Svg;
-  TempDir tmp;
+  TempDir tmp;  // gnuplot reads and writes only here, under names made of numbers
+  int index = 0;
   for (const scenario::PlotSpec* pp : plot_union(runs)) {
-    const scenario::PlotSpec& p = *pp;
+    const scenario::PlotSpec& p = *pp;  // p.name passed read_plots_json's name check
+    const fs::path stem = tmp.path / ("figure-" + std::to_string(index++));
     std::vector<std::string> data_paths;
+    for (std::size_t k = 0; k < runs.size(); ++k) data_paths.push_back(stem.string() + "." + std::to_string(k) + ".dat");
+    const fs::path drawn = stem.string() + "." + a.format;
+    const auto fig = output::gnuplot_figure(p, ptrs, data_paths, drawn.string(), format);
     for (std::size_t k = 0; k < runs.size(); ++k)
-      data_paths.push_back((tmp.path / (p.name + "." + std::to_string(k) + ".dat")).string());
+      if (!fig.data[k].empty()) io::write_file_atomically(data_paths[k], fig.data[k]);
+    const fs::path script = stem.string() + ".gp";
+    io::write_file_atomically(script.string(), fig.script);
+    run_gnuplot(script, stem.string() + ".log");
+    // Into place as a new file (io::AtomicFile): a symlink planted at the figure's name is replaced, not followed.
     const fs::path figure = out / (p.name + "." + a.format);
-    const auto fig = output::gnuplot_figure(p, ptrs, data_paths, fs::absolute(figure).string(), format);
-    for (std::size_t k = 0; k < runs.size(); ++k)
-      if (!fig.data[k].empty()) write_text(data_paths[k], fig.data[k]);
-    const fs::path script = tmp.path / (p.name + ".gp");
-    write_text(script, fig.script);
-    run_gnuplot(script, tmp.path / (p.name + ".log"));
+    io::write_file_atomically(figure.string(), io::read_regular_file(drawn.string(), io::kMaxDataBytes));
     if (!a.quiet) std::cout << "occusim plot: " << figure.string() << "\n";
   }
   return kExitOk;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "occusim/io/files.hpp"
 #include "occusim/output/report.hpp"
 
 namespace occusim::cli {
@@ -14,6 +15,7 @@ void add_report(CLI::App& app, int& exit_code) {
   cmd->add_option("rundir", *dir, "Output directory of `occusim run`")->required()->check(CLI::ExistingDirectory);
   cmd->callback([dir, &exit_code] {
     try {
+      const io::DirectoryLock lock(*dir);  // not while a run writes into it (io/files.hpp)
       std::cout << "report: " << output::write_report(*dir) << "\n";
       exit_code = kExitOk;
     } catch (const std::exception& e) {

@@ -12,6 +12,7 @@
 #include "cli.hpp"
 #include "stop_signal.hpp"
 #include "occusim/forces/belt.hpp"
+#include "occusim/io/files.hpp"
 #include "occusim/output/channels.hpp"
 #include "occusim/output/csv_writer.hpp"
 #include "occusim/output/plots_json.hpp"
@@ -58,16 +59,23 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// Writes summary.json for a run that did not complete (settling failed or interrupted early).
-void write_incomplete_summary(const RunArgs& a, const model::Model& m, const sim::Result& r, long rows,
-                              long columns, const scenario::Scenario& sc) {
-  output::RunInfo info{a.file, "channels.csv", rows, columns, sc.output.rate, sc.duration, 0.0};
-  output::write_json_file((fs::path(a.outdir) / "summary.json").string(), output::summary_json(m, r, info));
-}
-
 // Exit code of a run that did not complete: 128 + N for signal N (docs/reliability.md), else 3.
 int incomplete_exit_code(const sim::Result& r) {
   return r.outcome == sim::Outcome::Interrupted ? exit_code_for_signal(r.stop_value) : kExitNumerical;
+}
+
+// Everything a finished (or stopped) run leaves in OUTDIR, each file written then renamed into place;
+// the report last, since it reads the others (docs/report.md). A run that failed while settling
+// writes them all too (no criteria), so that no file of an earlier run is left beside its output.
+void write_outputs(const RunArgs& a, const scenario::Scenario& sc, const sim::Result& r,
+                   const output::RunInfo& info, const injury::Evaluation* criteria) {
+  const fs::path dir(a.outdir);
+  nlohmann::json summary = output::summary_json(sc.model, r, info);
+  if (criteria) output::add_injury(summary, *criteria);
+  output::write_json_file((dir / "summary.json").string(), summary);
+  output::write_json_file((dir / "plots.json").string(), output::plots_json(sc.plots));
+  output::write_json_file((dir / "model.json").string(), output::model_json(sc));
+  output::write_report(a.outdir);
 }
 
 // settle's failure (or an interrupt while settling): marked, empty output and the exit code.
@@ -78,7 +86,8 @@ int report_settle_failure(const RunArgs& a, const scenario::Scenario& sc, sim::R
                      : "settling failed: " + fail.message;
   fail.t_end = 0.0;
   csv.finish(fail.message);
-  write_incomplete_summary(a, sc.model, fail, 0, columns, sc);
+  const output::RunInfo info{a.file, "channels.csv", 0, columns, sc.output.rate, sc.duration, 0.0};
+  write_outputs(a, sc, fail, info, nullptr);
   std::cerr << a.file << ": " << fail.message << "\n";
   return incomplete_exit_code(fail);
 }
@@ -106,24 +115,18 @@ std::optional<sim::SettleResult> settle_or_report(const scenario::Scenario& sc, 
   return std::nullopt;
 }
 
-// Everything a finished (or stopped) run leaves in OUTDIR, each file written then renamed into place;
-// the report last, since it reads the others (docs/report.md).
-void write_outputs(const RunArgs& a, const scenario::Scenario& sc, const sim::Result& r,
-                   const output::RunInfo& info, const injury::Evaluation& criteria) {
-  const fs::path dir(a.outdir);
-  nlohmann::json summary = output::summary_json(sc.model, r, info);
-  output::add_injury(summary, criteria);
-  output::write_json_file((dir / "summary.json").string(), summary);
-  output::write_json_file((dir / "plots.json").string(), output::plots_json(sc.plots));
-  output::write_json_file((dir / "model.json").string(), output::model_json(sc));
-  output::write_report(a.outdir);
-}
-
 int run(const RunArgs& a) {
   const auto loaded = load_or_report(a.file);
   if (!loaded) return kExitScenario;
   const scenario::Scenario& sc = *loaded;
   const bool created_outdir = fs::create_directories(a.outdir);
+  std::optional<io::DirectoryLock> lock;  // one run at a time in OUTDIR (io/files.hpp)
+  try {
+    lock.emplace(a.outdir);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "occusim run: " << e.what() << "\n";
+    return kExitUsage;
+  }
   const StopOnSignal stop;  // SIGINT/SIGTERM stop the run at its next step; partial output is marked
   const model::Model& m = sc.model;
   const auto channels = output::channel_list(m);
@@ -137,7 +140,11 @@ int run(const RunArgs& a) {
   std::optional<sim::SettleResult> fit = settle_or_report(sc, opt);
   if (!fit) {
     csv.discard();  // a scenario error writes nothing
-    if (created_outdir) fs::remove(a.outdir);
+    if (created_outdir) {  // nor leaves the directory it made: the lock file goes while still held
+      lock->remove_and_release();
+      std::error_code ec;
+      fs::remove(a.outdir, ec);
+    }
     return kExitScenario;
   }
   sim::SettleResult& settled = *fit;
@@ -164,7 +171,7 @@ int run(const RunArgs& a) {
   const output::RunInfo info{a.file, "channels.csv", csv.rows(), static_cast<long>(channels.size()),
                              sc.output.rate, sc.duration, wall};
   const injury::Evaluation criteria = injury_rec.evaluate(sc.output.rate);
-  write_outputs(a, sc, r, info, criteria);
+  write_outputs(a, sc, r, info, &criteria);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
   if (!r.completed()) {
     std::cerr << a.file << ": " << r.message << "\nwrote the " << csv.rows()

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
                "Axes: SAE J211 (x forward, y right, z down); SI units. Exit codes: 0 ok, 1 usage/I-O error,\n"
                "2 scenario error (FILE:LINE:COL: key.path: message), 3 numerical failure (partial output kept),\n"
                "130/143 stopped by SIGINT/SIGTERM (partial output kept, marked INCOMPLETE)."};
+  app.set_version_flag("--version", "occusim " OCCUSIM_VERSION);
   app.require_subcommand(1);
   int exit_code = kExitOk;
   add_run(app, exit_code);
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;  // --help is 0; CLI11's own codes are not ours
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;  // --help and --version are 0; CLI11's own codes are not ours
   } catch (const std::exception& e) {
     std::cerr << "occusim: error: " << e.what() << "\n";
     return kExitUsage;

@@ -45,7 +45,7 @@ TEST(CsvReader, NonFiniteValueIsAnErrorNamingLineAndColumn) {
   for (const std::string bad : {"nan", "inf", "-inf", "1e999", "abc", "1.5x", ""}) {
     const std::string p = write_csv("nonfinite.csv", "time [s],x [m]\n0,1\n0.1," + bad + "\n");
     const std::string e = error_of([&] { output::read_channels_csv(p); });
-    EXPECT_TRUE(contains(e, p + ":3: column \"x\": \"" + bad + "\" is not a finite number")) << bad << ": " << e;
+    EXPECT_TRUE(contains(e, p + ":3: column 2 (\"x\"): not a finite number")) << bad << ": " << e;
   }
 }
 
@@ -103,13 +103,13 @@ TEST(CsvReader, EmptyOrHeaderOnlyFileIsAnError) {
   EXPECT_TRUE(contains(error_of([&] { output::read_channels_csv(header); }), header + ":2: a header but no data rows"));
   const std::string stopped = write_csv("stopped.csv", "time [s],x [m]\n# INCOMPLETE: interrupted by SIGINT\n");
   EXPECT_EQ(output::read_channels_csv(stopped).rows(), 0);  // a run stopped before its first sample
-  EXPECT_TRUE(contains(error_of([] { output::read_channels_csv("/nonexistent/occusim.csv"); }), "cannot open"));
+  EXPECT_TRUE(contains(error_of([] { output::read_channels_csv("/nonexistent/occusim.csv"); }), "No such file or directory"));
 }
 
 // The adapters get the same checks: a non-finite value is the same error for injury, compare, plot.
 TEST(CsvReader, AdaptersShareTheChecks) {
   const std::string p = write_csv("adapters.csv", "time [s],x [m]\n0,1\n0.1,nan\n");
-  const std::string expected = p + ":3: column \"x\": \"nan\" is not a finite number";
+  const std::string expected = p + ":3: column 2 (\"x\"): not a finite number";
   EXPECT_TRUE(contains(error_of([&] { output::read_time_history_csv(p); }), expected));
   EXPECT_TRUE(contains(error_of([&] { compare::read_curve(p, "x"); }), expected));
   EXPECT_TRUE(contains(error_of([&] { output::read_run_columns(p); }), expected));

@@ -150,10 +150,10 @@ TEST(Plots, RunDirectoryIsReadBackAndGnuplotGetsScaledColumnsAndLegends) {
   const auto one = output::gnuplot_figure(r1.plots[0], {&r1}, {"d1.dat"}, "/out/f.svg", output::FigureFormat::Svg);
   EXPECT_EQ(one.data[0], "0 1 -0.5\n2 2.5 0\n");  // time in ms, forces in kN
   EXPECT_EQ(one.legend, (std::vector<std::string>{"A", "B"}));
-  EXPECT_NE(one.script.find("set output \"/out/f.svg\""), std::string::npos) << one.script;
-  EXPECT_NE(one.script.find("set title \"Force & \\\"size\\\"\""), std::string::npos) << one.script;
-  EXPECT_NE(one.script.find("set xlabel \"time [ms]\""), std::string::npos);
-  EXPECT_NE(one.script.find("set ylabel \"[kN]\""), std::string::npos);
+  EXPECT_NE(one.script.find("set output '/out/f.svg'"), std::string::npos) << one.script;
+  EXPECT_NE(one.script.find("set title 'Force & \"size\"'"), std::string::npos) << one.script;
+  EXPECT_NE(one.script.find("set xlabel 'time [ms]'"), std::string::npos);
+  EXPECT_NE(one.script.find("set ylabel '[kN]'"), std::string::npos);
 
   const auto both = output::gnuplot_figure(r1.plots[0], {&r1, &r2}, {"d1.dat", "d2.dat"}, "f.svg",
                                            output::FigureFormat::Svg);

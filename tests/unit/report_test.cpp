@@ -194,7 +194,7 @@ TEST(ReportCli, RunWritesModelAndReportAndReportRegeneratesIt) {
   fs::remove(dir / "channels.csv");
   c = run_cli("report " + dir.string());
   EXPECT_EQ(c.exit_code, 1);
-  EXPECT_NE(c.output.find("channels.csv: cannot open"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("channels.csv: No such file or directory"), std::string::npos) << c.output;
 }
 
 }  // namespace

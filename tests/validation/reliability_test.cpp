@@ -45,11 +45,12 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 // Every file in dir: a CSV must end with an INCOMPLETE line, summary.json must say complete: false,
-// and no *.partial may remain.
+// and no temporary (*.partial before issue 18, .NAME.XXXXXX since) may remain.
 void expect_only_marked_partial_output(const fs::path& dir, const std::string& reason) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     EXPECT_NE(e.path().extension(), ".partial") << "partial file left behind: " << name;
+    EXPECT_TRUE(name[0] != '.' || name == ".occusim.lock") << "temporary file left behind: " << name;
     if (e.path().extension() == ".csv") {
       const std::string last = last_line(slurp(e.path()));
       EXPECT_EQ(last.rfind("# INCOMPLETE: " + reason, 0), 0u) << name << " ends with " << last;
@@ -104,10 +105,20 @@ TEST(Reliability, SigtermStopsTheRunWithMarkedPartialOutputAndExit143) {
       spawn_cli({"run", "-q", (kSource / "tests/data/scenarios/long_run.yaml").string(), "-o", dir.string()});
   ASSERT_GT(pid, 0);
   // Wait (up to 120 s; no timing is asserted) until the run has written output rows.
-  const fs::path partial = dir / "channels.csv.partial";
-  for (int i = 0; i < 1200 && !(fs::exists(partial) && fs::file_size(partial) > 300000); ++i)
+  // channels.csv is written as a hidden unique temporary, .channels.csv.XXXXXX (io::AtomicFile).
+  const auto temporary = [&] {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().rfind(".channels.csv.", 0) == 0) return e.path();
+    return fs::path();
+  };
+  fs::path partial;
+  for (int i = 0; i < 1200; ++i) {
+    partial = temporary();
+    std::error_code ec;
+    if (!partial.empty() && fs::file_size(partial, ec) > 300000) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(fs::exists(partial)) << "the run did not start writing";
+  }
+  ASSERT_FALSE(partial.empty()) << "the run did not start writing";
   // The previous results are still there, untouched, while the run writes its own partial file.
   EXPECT_EQ(slurp(dir / "channels.csv"), "time [s]\n0\n");
   ::kill(pid, SIGTERM);

@@ -1,5 +1,8 @@
 #include "occusim/output/csv_reader.hpp"
 
+#include "occusim/io/files.hpp"
+#include "occusim/io/text.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -44,6 +47,12 @@ void read_comment(const std::string& line, ChannelTable& t) {
   t.incomplete = reason.empty() ? "no reason given" : reason;
 }
 
+// A header name in a message: control characters escaped, at most 60 characters.
+std::string shown(const std::string& name) {
+  const std::string p = io::printable(name);
+  return p.size() <= 60 ? p : p.substr(0, 57) + "...";
+}
+
 void parse_row(const std::string& line, ChannelTable& t, const std::string& where) {
   const auto cells = split_cells(line);
   if (cells.size() != t.channels.size())
@@ -54,8 +63,8 @@ void parse_row(const std::string& line, ChannelTable& t, const std::string& wher
     char* end = nullptr;
     const double x = std::strtod(v.c_str(), &end);
     if (v.empty() || *end != '\0' || !std::isfinite(x))
-      throw std::runtime_error(where + ": column \"" + t.channels[c].name + "\": \"" + v +
-                               "\" is not a finite number; expected a finite number in every cell");
+      throw std::runtime_error(where + ": column " + std::to_string(c + 1) + " (\"" + shown(t.channels[c].name) +
+                               "\"): not a finite number; expected a finite number in every cell");
     t.columns[c].push_back(x);
   }
 }
@@ -69,8 +78,9 @@ int ChannelTable::find(const std::string& name) const {
 }
 
 ChannelTable read_channels_csv(const std::string& path) {
+  io::require_regular_file(path, io::kMaxDataBytes);  // no device, FIFO or directory
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw std::runtime_error(io::errno_message("cannot read " + path));
   ChannelTable t;
   std::string line;
   for (long n = 1; std::getline(in, line); ++n) {

@@ -4,30 +4,23 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "occusim/io/text.hpp"
+
 namespace occusim::output {
 
 CsvWriter::CsvWriter(std::string path, const std::vector<Channel>& channels)
-    : path_(std::move(path)), partial_(path_ + ".partial") {
-  file_ = std::fopen(partial_.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + partial_);
+    : path_(std::move(path)), file_(std::make_unique<io::AtomicFile>(path_)) {
   std::string header;
   for (std::size_t i = 0; i < channels.size(); ++i) {
     if (i) header += ',';
     header += channels[i].header();
   }
   header += '\n';
-  std::fputs(header.c_str(), file_);
+  std::fputs(header.c_str(), file_->stream());
   line_.resize(32 * channels.size() + 2);
 }
 
-CsvWriter::~CsvWriter() { discard(); }
-
-void CsvWriter::discard() {
-  if (!file_) return;
-  std::fclose(file_);
-  file_ = nullptr;
-  std::remove(partial_.c_str());
-}
+void CsvWriter::discard() { file_.reset(); }
 
 void CsvWriter::write_row(const std::vector<double>& row) {
   char* p = line_.data();
@@ -37,17 +30,16 @@ void CsvWriter::write_row(const std::vector<double>& row) {
     p = std::to_chars(p, end, row[i]).ptr;
   }
   *p++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);
+  std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_->stream());
   ++rows_;
 }
 
 void CsvWriter::finish(const std::string& incomplete_reason) {
-  if (!incomplete_reason.empty()) std::fprintf(file_, "# INCOMPLETE: %s\n", incomplete_reason.c_str());
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok || std::rename(partial_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error("cannot write " + path_);
+  if (!file_) throw std::runtime_error("cannot write " + path_ + ": already closed");
+  if (!incomplete_reason.empty())
+    std::fprintf(file_->stream(), "# INCOMPLETE: %s\n", io::printable(incomplete_reason).c_str());
+  const auto file = std::move(file_);
+  file->commit();
 }
 
 }  // namespace occusim::output

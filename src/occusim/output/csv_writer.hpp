@@ -1,20 +1,22 @@
 // Streams channel rows to a CSV file that appears under its final name only when closed
-// (written as NAME.partial, renamed by finish()). A run that failed is still kept, with a last
+// (written under a unique temporary name beside it, io::AtomicFile, renamed by finish()). A run that failed is still kept, with a last
 // line "# INCOMPLETE: <reason>" so that it can never be mistaken for a complete one.
 #pragma once
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "occusim/io/files.hpp"
 #include "occusim/output/channels.hpp"
 
 namespace occusim::output {
 
 class CsvWriter {
  public:
-  // Opens PATH.partial and writes the header row ("name [unit]" per column). Throws std::runtime_error.
+  // Creates the temporary file and writes the header row ("name [unit]" per column). Throws std::runtime_error.
   CsvWriter(std::string path, const std::vector<Channel>& channels);
-  ~CsvWriter();  // an unfinished writer removes its partial file
+  ~CsvWriter() = default;  // an unfinished writer removes its temporary file
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
@@ -27,8 +29,8 @@ class CsvWriter {
   const std::string& path() const { return path_; }
 
  private:
-  std::string path_, partial_;
-  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::unique_ptr<io::AtomicFile> file_;  // null once finished or discarded
   std::vector<char> line_;  // reused buffer for one row
   long rows_ = 0;
 };

@@ -1,5 +1,7 @@
 #include "occusim/output/gnuplot_script.hpp"
 
+#include "occusim/io/text.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
@@ -64,13 +66,16 @@ std::string terminal(FigureFormat f) {
 
 }  // namespace
 
+// Single quotes: gnuplot expands neither backquotes (command substitution) nor @macros nor
+// backslash escapes inside them; the only special character is ' itself, written ''. Control
+// characters are shown as C escapes (io::printable), so no text can end the line it is on.
 std::string gnuplot_quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
+  std::string q = "'";
+  for (char c : io::printable(s)) {
+    if (c == '\'') q += '\'';
     q += c;
   }
-  return q + "\"";
+  return q + "'";
 }
 
 GnuplotFigure gnuplot_figure(const scenario::PlotSpec& plot, const std::vector<const RunDir*>& runs,

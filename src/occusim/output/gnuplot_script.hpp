@@ -26,7 +26,7 @@ GnuplotFigure gnuplot_figure(const scenario::PlotSpec& plot, const std::vector<c
                              const std::vector<std::string>& data_paths, const std::string& figure_path,
                              FigureFormat format);
 
-// A gnuplot double-quoted string literal.
+// A gnuplot string literal that is data only: single-quoted, ' doubled, control characters escaped.
 std::string gnuplot_quote(const std::string& s);
 
 }  // namespace occusim::output

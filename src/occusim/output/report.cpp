@@ -1,5 +1,8 @@
 #include "occusim/output/report.hpp"
 
+#include "occusim/io/files.hpp"
+#include "occusim/io/json.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,25 +54,11 @@ std::string report_html(const nlohmann::json& data) {
 namespace {
 
 nlohmann::json read_json_or_null(const fs::path& p) {
-  if (!fs::exists(p)) return nullptr;
-  std::ifstream in(p);
-  if (!in) throw std::runtime_error(p.string() + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(p.string() + ": not valid JSON: " + e.what());
-  }
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return nullptr;
+  return io::read_json_file(p.string());  // a regular file, nested no deeper than kMaxJsonDepth
 }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + partial);
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
-}
 
 }  // namespace
 
@@ -81,7 +70,7 @@ std::string write_report(const std::string& rundir) {
   in.plots = read_json_or_null(dir / "plots.json");
   in.model = read_json_or_null(dir / "model.json");
   const std::string path = (dir / "report.html").string();
-  write_text_atomically(path, report_html(report_data(in)));
+  io::write_file_atomically(path, report_html(report_data(in)));
   return path;
 }
 

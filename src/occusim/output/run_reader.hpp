@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "occusim/scenario/scenario.hpp"
 
 namespace occusim::output {
@@ -27,6 +29,11 @@ struct RunDir {
 // channels.csv through read_channels_csv (output/csv_reader.hpp): the same checks and errors.
 RunColumns read_run_columns(const std::string& path);
 std::vector<scenario::PlotSpec> read_plots_json(const std::string& path);
+// The plots of plots.json's parsed text; SOURCE names it in errors. Plot names must pass
+// scenario::is_valid_name (they become file names).
+std::vector<scenario::PlotSpec> plots_from_json(const nlohmann::json& j, const std::string& source);
+// summary.json's non-empty "title", else FALLBACK.
+std::string run_title(const nlohmann::json& summary, const std::string& fallback);
 RunDir read_run_dir(const std::string& dir);
 
 }  // namespace occusim::output

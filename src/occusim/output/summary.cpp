@@ -1,5 +1,7 @@
 #include "occusim/output/summary.hpp"
 
+#include "occusim/io/files.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -87,13 +89,7 @@ std::string injury_table(const injury::Evaluation& e) {
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial);
-    out << j.dump(2) << '\n';
-    if (!out) throw std::runtime_error("cannot write " + partial);
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+  io::write_file_atomically(path, j.dump(2) + '\n');
 }
 
 }  // namespace occusim::output

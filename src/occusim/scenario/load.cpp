@@ -10,6 +10,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "occusim/io/files.hpp"
 #include "occusim/scenario/load_parts.hpp"
 #include "occusim/scenario/scenario.hpp"
 
@@ -215,17 +216,16 @@ Scenario load_string(const std::string& yaml_text, const std::string& file_name_
 }
 
 Scenario load_file(const std::string& path) {
-  const auto fail = [&](const std::string& why) {
-    return ScenarioError({Diagnostic{path, 0, 0, "", "cannot read the scenario file: " + why}});
-  };
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw fail("it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fail(std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text;
+  try {  // a regular file of at most kMaxScenarioBytes: /dev/zero or a FIFO is refused at once
+    text = io::read_regular_file(path, io::kMaxScenarioBytes);
+  } catch (const std::runtime_error& e) {
+    std::string why = e.what();
+    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+    throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot read the scenario file: " + why}});
+  }
   std::string base = std::filesystem::path(path).parent_path().string();
-  return load_string(text.str(), path, base.empty() ? "." : base);
+  return load_string(text, path, base.empty() ? "." : base);
 }
 
 }  // namespace occusim::scenario

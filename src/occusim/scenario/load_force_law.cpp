@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "occusim/scenario/load_parts.hpp"
+#include "occusim/scenario/names.hpp"
 
 namespace occusim::scenario::detail {
 
@@ -67,11 +68,8 @@ bool read_friction(Reader& r, const Field& f, model::Friction& out) {
 std::optional<std::string> read_channel_name(Reader& r, const Field& f) {
   const auto s = r.string(f);
   if (!s) return std::nullopt;
-  const bool ok = !s->empty() && std::all_of(s->begin(), s->end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-';
-  });
-  if (ok) return s;
-  r.error(f, "\"" + *s + "\" is not a valid name: use letters, digits, '_' and '-' (it becomes part of channel names)");
+  if (is_valid_name(*s)) return s;
+  r.error(f, "\"" + *s + "\" is not a valid name: " + std::string(kValidNameRule) + " (it becomes part of channel names)");
   return std::nullopt;
 }
 

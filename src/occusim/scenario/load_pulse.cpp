@@ -122,7 +122,8 @@ bool read_csv_rows(Reader& r, const Field& csv, CsvFile& f, std::pair<int, int> 
     const auto t = wide ? parse_number(cells[ti]) : std::nullopt;
     const auto v = wide ? parse_number(cells[vi]) : std::nullopt;
     if (!t || !v)
-      return fail(r, csv, at + "expected finite numbers in the time and value columns, found: " + text);
+      return fail(r, csv, at + "expected finite numbers in columns " + std::to_string(ti + 1) + " and " +
+                              std::to_string(vi + 1) + " (time and value)");  // the file's text is never quoted
     const std::string why = out.x.empty() ? "" : time_order_error(out.x.back(), *t);
     if (!why.empty()) return fail(r, csv, at + why);
     out.x.push_back(*t);
@@ -155,7 +156,12 @@ bool read_csv(Reader& r, const Field& ch, const Field& csv, const Field& pulse, 
   r.get(ch, "time_column", time_name);
   const int ti = column_index(header, time_name), vi = column_index(header, value_name);
   for (const auto& [idx, n] : {std::pair{ti, time_name}, std::pair{vi, value_name}})
-    if (idx < 0) r.error(csv, f.label + " has no column \"" + n + "\"; its columns are: " + join(header));
+    if (idx < 0) {  // the header is not quoted (it may be any file's first line): at most a near name
+      const auto near = suggest(n, header);
+      r.error(csv, f.label + " has no column \"" + n + "\" in its header row (line " + std::to_string(f.line_no) +
+                       ")" + (near ? "; did you mean \"" + *near + "\"? " : "; ") +
+                       "expected a header row of column names, then rows of numbers");
+    }
   if (ti < 0 || vi < 0) return false;
   return read_csv_rows(r, csv, f, {ti, vi}, out);
 }

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <set>
 
+#include "occusim/io/text.hpp"
+
 namespace occusim::scenario {
 
 // ---- Diagnostics -------------------------------------------------------------------------------
@@ -16,7 +18,7 @@ std::string Diagnostic::str() const {
   if (line > 0) s += std::string(":") + std::to_string(line) + ":" + std::to_string(column);
   s += ": ";
   if (!path.empty()) s += path + ": ";
-  return s + message;
+  return io::printable(s + message);  // a key or a file's text cannot move the cursor or forge a line
 }
 
 namespace {

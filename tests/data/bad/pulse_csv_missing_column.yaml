@@ -1,4 +1,4 @@
-# expect: 5: vehicle.pulse.y.csv: CSV file "../scenarios/pulse.csv" has no column "ay"; its columns are: t, ax, az
+# expect: 5: vehicle.pulse.y.csv: CSV file "../scenarios/pulse.csv" has no column "ay" in its header row (line 1); did you mean "ax"? expected a header row of column names, then rows of numbers
 duration: 0.1
 vehicle:
   pulse:
