@@ -127,6 +127,10 @@ if(OCCUSIM_FUZZ)
   target_link_options(occusim_fuzz_scenario PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(occusim_fuzz_scenario PRIVATE
     OCCUSIM_FUZZ_CSV_DIR="${CMAKE_SOURCE_DIR}/tests/data/scenarios")
+  # What `occusim plot` and `occusim report` read back: plots.json, summary.json, the gnuplot script.
+  add_executable(occusim_fuzz_run_files fuzz/run_files_fuzz.cpp)
+  target_link_libraries(occusim_fuzz_run_files PRIVATE occusim_core)
+  target_link_options(occusim_fuzz_run_files PRIVATE -fsanitize=fuzzer)
 endif()
 
 enable_testing()
