@@ -31,6 +31,7 @@ void joint_columns(const SegmentData& jd, SegmentData& kd, int col0) {
 }  // namespace
 
 void partial_velocities(const Model& m, const model::State& s, Data& d) {
+  model::allocate_kane(m, d);  // the first Kane evaluation sizes its buffers (model/data.hpp)
   const model::VehicleData& v = d.vehicle;
   for (std::size_t k = 0; k < m.segments.size(); ++k) {
     const Segment& seg = m.segments[k];
@@ -50,6 +51,7 @@ void partial_velocities(const Model& m, const model::State& s, Data& d) {
 }
 
 void kane_equations(const Model& m, Data& d) {
+  model::allocate_kane(m, d);
   d.mass_matrix.setZero();
   d.forcing.setZero();
   d.generalized_active.setZero();

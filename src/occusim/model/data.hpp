@@ -2,6 +2,10 @@
 // A dynamics evaluation allocates nothing; each algorithm checks fits() first.
 // All vectors are in inertial (R) components unless the name says otherwise.
 // Stage: "kin" = filled by kinematics(), "kane" = by kane(), "force" = by the force elements.
+// The "kane" buffers (the partial velocities over each segment's chain and the dense nv x nv a_pq,
+// its factor and LLT) are sized by allocate_kane() on the first evaluation of Kane's equations, not
+// by the constructor: the articulated-body path, the default, needs none of them, and for a large
+// model they are most of the memory (10,000 segments: 3 x 3 GB; issue 18, item 10).
 #pragma once
 #include <vector>
 
@@ -25,7 +29,8 @@ struct SegmentData {
   Mat3X Hdot;       // d/dt of H in R (3 x nv_joint)
   Mat3X T;          // partial velocities of O_k from translational speeds (3 x nv_joint; free joint only)
   Mat3X Tdot;       // d/dt of T in R
-  // kane: partial (angular) velocities over the segment's supporting speeds (3 x support size)
+  // kane: partial (angular) velocities over the segment's supporting speeds (3 x support size;
+  // 0 columns until allocate_kane())
   Mat3X w_partial;       // seed w_kp (Eq. 11/12)
   Mat3X v_partial;       // seed v_kp (Eq. 15), of G_k
   Mat3X w_partial_dot;   // d/dt of w_kp
@@ -75,7 +80,8 @@ struct Data {
   int nv = 0;
   std::vector<SegmentData> seg;   // one per segment
   VehicleData vehicle;
-  // kane
+  // kane (0 x 0 until allocate_kane())
+  bool kane_allocated = false;
   MatX mass_matrix;        // seed a_pq (Eq. 23), nv x nv
   VecX forcing;            // seed f_p (Eq. 24), nv
   VecX generalized_active; // seed F_p (Eq. 18), nv
@@ -92,5 +98,10 @@ struct Data {
   std::vector<Vec3> joint_moment;  // moment on segment k from its parent, about O_k [N m]
   VecX tau;                         // generalized forces from inverse dynamics, nv
 };
+
+// Sizes Data's Kane buffers for `model` (see the top of this file); does nothing once they are
+// sized. Called by the Kane path itself, so a Data serves both formulations; the first Kane
+// evaluation allocates, later ones do not.
+void allocate_kane(const Model& model, Data& d);
 
 }  // namespace occusim::model
