@@ -1,8 +1,10 @@
 // `occusim check SCENARIO` and `occusim channels SCENARIO`: validate a scenario, list its columns.
+#include <cstdio>
 #include <iostream>
 
 #include "cli.hpp"
 #include "occusim/output/channels.hpp"
+#include "occusim/scenario/work_estimate.hpp"
 
 namespace occusim::cli {
 
@@ -15,13 +17,38 @@ std::optional<scenario::Scenario> load_or_report(const std::string& file) {
   return std::nullopt;
 }
 
+bool work_within_limits(const scenario::Scenario& sc, bool force) {
+  const auto w = scenario::estimate_work(sc, output::channel_list(sc.model).size());
+  const auto errors = scenario::work_limit_errors(sc, w);
+  for (const auto& d : errors) std::cerr << (force ? "warning: " : "") << d.str() << "\n";
+  if (!errors.empty() && force) std::cerr << "warning: --force: going ahead beyond the limits\n";
+  return errors.empty() || force;
+}
+
 namespace {
 
-int check(const std::string& file) {
+// "work: 20000 steps (rk4 at step 1e-05 s) + 0 settling steps; output 201 rows x 62 columns ..." (issue 18, item 9).
+std::string estimate_text(const scenario::Scenario& sc, const scenario::WorkEstimate& w) {
+  const bool rk4 = sc.integrator.method == scenario::IntegratorOptions::Method::Rk4;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "work: %s%.6g steps (%s %g s) + %.6g settling steps; output %.6g rows x %.6g columns = %.4g "
+                "values, about %.3g MB of CSV; memory for dense matrices %.3g MB (%s); pulse %.6g points",
+                rk4 ? "" : "at least ", w.steps, rk4 ? "rk4 at step" : "dopri5 at max_step",
+                rk4 ? sc.integrator.step : sc.integrator.max_step, w.settle_steps, w.rows, w.columns, w.values,
+                w.output_bytes / 1e6, w.dense_bytes / 1e6,
+                sc.integrator.formulation == scenario::IntegratorOptions::Formulation::Kane ? "kane" : "aba",
+                w.pulse_points);
+  return buf;
+}
+
+int check(const std::string& file, bool force) {
   const auto sc = load_or_report(file);
   if (!sc) return kExitScenario;
+  if (!work_within_limits(*sc, force)) return kExitScenario;
   std::cout << file << ": ok: " << sc->model.segments.size() << " segments, " << sc->model.nv
-            << " generalized speeds, " << sc->model.total_mass() << " kg, " << sc->duration << " s\n";
+            << " generalized speeds, " << sc->model.total_mass() << " kg, " << sc->duration << " s\n"
+            << estimate_text(*sc, scenario::estimate_work(*sc, output::channel_list(sc->model).size())) << "\n";
   return kExitOk;
 }
 
@@ -37,8 +64,10 @@ int channels(const std::string& file) {
 void add_check(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("check", "Validate a scenario file without running it");
   auto file = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
   cmd->add_option("scenario", *file, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  cmd->callback([file, &exit_code] { exit_code = check(*file); });
+  cmd->add_flag("--force", *force, "Accept a scenario beyond the work and output limits (warn only)");
+  cmd->callback([file, force, &exit_code] { exit_code = check(*file, *force); });
 }
 
 void add_channels(CLI::App& app, int& exit_code) {

@@ -56,6 +56,7 @@ struct RunArgs {
   std::string file;
   std::string outdir = "results";
   bool quiet = false;
+  bool force = false;  // run beyond the work and output limits (issue 18, item 9)
 };
 
 // Writes summary.json for a run that did not complete (settling failed or interrupted early).
@@ -123,6 +124,7 @@ int run(const RunArgs& a) {
   const auto loaded = load_or_report(a.file);
   if (!loaded) return kExitScenario;
   const scenario::Scenario& sc = *loaded;
+  if (!work_within_limits(sc, a.force)) return kExitScenario;  // before anything is written
   const bool created_outdir = fs::create_directories(a.outdir);
   const StopOnSignal stop;  // SIGINT/SIGTERM stop the run at its next step; partial output is marked
   const model::Model& m = sc.model;
@@ -187,6 +189,7 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", a->file, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", a->outdir, "Output directory (created if missing)")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar, no summary line");
+  cmd->add_flag("--force", a->force, "Run a scenario beyond the work and output limits (`occusim check`)");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }
 

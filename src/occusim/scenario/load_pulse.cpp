@@ -12,6 +12,7 @@
 
 #include "occusim/model/motion_history.hpp"
 #include "occusim/scenario/load_parts.hpp"
+#include "occusim/scenario/work_estimate.hpp"
 #include "occusim/math/units.hpp"
 
 namespace occusim::scenario::detail {
@@ -270,6 +271,8 @@ void read_channel(Reader& r, const Field& ch, const Field& pulse, const Channel&
   for (double& y : t.y) y *= unit->scale * scale;
   k.resample *= time_scale;
   k.smooth *= time_scale;
+  if (const auto why = resample_problem(t.x.empty() ? 0.0 : t.x.back() - t.x.front(), k.resample))
+    return r.error(*r.optional(ch, "resample"), *why);  // before the grid is made (work_estimate.hpp)
   if (unit->order < 2 && t.x.size() < 3)
     return r.error(ch, "a velocity or displacement history needs at least 3 points");
   if (unit->order == 2 && t.x.size() >= 2 && (k.resample > 0.0 || k.smooth > 0.0))

@@ -1,0 +1,118 @@
+// Issue 18 (security and robustness) end to end: bounded work checked before a run (item 9), a
+// bounded `compare --rate` (item 10), messages for mistakes and failures (item 14) and finite
+// output samples (item 5). Each test "fails before issue 18 (commit 63ae30c)" as its comment says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/cli.hpp"
+#include "../support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace occusim {
+namespace {
+
+using test::Cmd;
+using test::run_cli;
+
+// A 1 kg ball resting 1 cm above a floor. Line 2 is the duration, line 3 the integrator, line 4 the
+// output, so the tests know where each value is. `floor_stiffness` 1e13 forces a blow-up on impact
+// (tests/data/scenarios/blowup.yaml); `extra` is appended (e.g. a belt or a pulse).
+std::string ball_yaml(const std::string& duration, const std::string& integrator, const std::string& output,
+                      const std::string& floor_stiffness = "1.0e5", const std::string& extra = "") {
+  return "title: ball\n"
+         "duration: " + duration + "\n"
+         "integrator: " + integrator + "\n"
+         "output: " + output + "\n"
+         "segments:\n"
+         "  - {name: ball, parent: vehicle, joint: {type: free}, mass: 1, inertia: [0.001, 0.001, 0.001]}\n"
+         "contacts:\n"
+         "  ellipsoids:\n"
+         "    ball: {semi_axes: [0.05, 0.05, 0.05]}\n"
+         "planes:\n"
+         "  - {name: floor, point: [0, 0, 0.06], normal: [0, 0, -1], segments: [ball], law: {stiffness: " +
+         floor_stiffness + "}}\n" + extra;
+}
+
+fs::path write_scenario(const fs::path& dir, const std::string& yaml) {
+  const fs::path p = dir / "scenario.yaml";
+  std::ofstream(p) << yaml;
+  return p;
+}
+
+bool has(const Cmd& c, const std::string& s) { return c.output.find(s) != std::string::npos; }
+
+// fails before issue 18 (commit 63ae30c): `occusim check` accepted every one of these.
+TEST(BoundedWork, CheckRefusesWorkBeyondTheLimitsAtTheKeyAtFault) {
+  const fs::path dir = test::fresh_temp_dir();
+  const std::string rk4 = "{method: rk4, step: 1.0e-5}", out = "{rate: 1000}";
+  struct Case {
+    std::string duration, integrator, output, site;
+  };
+  for (const Case& k : {Case{"1.0e9", rk4, out, "scenario.yaml:2:11: duration: "},
+                        Case{"0.2", "{method: dopri5}", "{rate: 1.0e9}", "scenario.yaml:4:16: output.rate: "},
+                        Case{"0.2", "{method: dopri5, max_step: 1.0e-11}", out, "scenario.yaml:3:40: integrator.max_step: "},
+                        Case{"0.2", "{method: rk4, step: 1.0e-11}", out, "scenario.yaml:3:33: integrator.step: "}}) {
+    const fs::path f = write_scenario(dir, ball_yaml(k.duration, k.integrator, k.output));
+    const Cmd c = run_cli("check " + f.string());
+    EXPECT_EQ(c.exit_code, 2) << c.output;
+    EXPECT_TRUE(has(c, k.site)) << c.output;
+    EXPECT_TRUE(has(c, "--force")) << c.output;
+    const Cmd forced = run_cli("check --force " + f.string());
+    EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  }
+}
+
+// fails before issue 18 (commit 63ae30c): `check` printed no estimate.
+TEST(BoundedWork, CheckPrintsTheEstimate) {
+  const fs::path dir = test::fresh_temp_dir();
+  const Cmd c = run_cli("check " + write_scenario(dir, ball_yaml("0.2", "{method: rk4, step: 1.0e-5}", "{rate: 1000}")).string());
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_TRUE(has(c, "20000 steps")) << c.output;  // 0.2 s / 1e-5 s
+  EXPECT_TRUE(has(c, "201 rows x ")) << c.output;
+  EXPECT_TRUE(has(c, "output")) << c.output;
+  EXPECT_TRUE(has(c, "memory")) << c.output;
+}
+
+// fails before issue 18 (commit 63ae30c): the run started and spun (2e10 steps at 1e-11 s).
+TEST(BoundedWork, RunRefusesBeforeWritingAnything) {
+  const fs::path dir = test::fresh_temp_dir();
+  const fs::path f = write_scenario(dir, ball_yaml("0.2", "{method: rk4, step: 1.0e-11}", "{rate: 1000}"));
+  const Cmd c = run_cli("run -q " + f.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(c.exit_code, 2) << c.output;
+  EXPECT_TRUE(has(c, "scenario.yaml:3:33: integrator.step: ")) << c.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// fails before issue 18 (commit 63ae30c): without --force the run went ahead (1e12 output values).
+TEST(BoundedWork, RunForceOverridesTheLimits) {
+  const fs::path dir = test::fresh_temp_dir();
+  // Blows up on impact at 45 ms, so the forced run ends soon whatever its duration.
+  const fs::path f = write_scenario(dir, ball_yaml("1.0e9", "{method: rk4, step: 1.0e-5}", "{rate: 1000}", "1.0e13"));
+  const Cmd refused = run_cli("run -q " + f.string() + " -o " + (dir / "refused").string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+  const Cmd forced = run_cli("run -q --force " + f.string() + " -o " + (dir / "forced").string());
+  EXPECT_EQ(forced.exit_code, 3) << forced.output;
+  EXPECT_TRUE(fs::exists(dir / "forced" / "channels.csv"));
+}
+
+// fails before issue 18 (commit 63ae30c): the pulse was resampled onto 2 million points (and
+// `resample: 1e-12` onto 2e11, all memory).
+TEST(BoundedWork, PulseResampledOntoTooManyPointsIsRefusedAtItsKey) {
+  const fs::path dir = test::fresh_temp_dir();
+  const std::string pulse = "vehicle:\n  pulse:\n    x: {unit: g, points: [[0, 0], [0.1, -20], [0.2, 0]], resample: 1.0e-7}\n";
+  const fs::path f = write_scenario(dir, ball_yaml("0.2", "{method: rk4, step: 1.0e-5}", "{rate: 1000}", "1.0e5", pulse));
+  const Cmd c = run_cli("check " + f.string());
+  EXPECT_EQ(c.exit_code, 2) << c.output;
+  EXPECT_TRUE(has(c, "scenario.yaml:14:68: vehicle.pulse.x.resample: ")) << c.output;
+}
+
+}  // namespace
+}  // namespace occusim
