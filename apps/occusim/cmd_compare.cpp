@@ -63,6 +63,34 @@ nlohmann::json to_json(const CompareArgs& a, const compare::Iso18571Rating& r, d
           {"slope_error", r.slope_error}};
 }
 
+std::string span_text(const compare::Curve& c) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%.6g, %.6g] s", c.t.front(), c.t.back());
+  return buf;
+}
+
+// Why [t0, t1] cannot be rated, or "": the curves do not overlap, --from/--to leave nothing, or the
+// rate gives more samples than a rating takes (compare::kMaxRatingSamples; issue 18, item 10).
+std::string interval_problem(const CompareArgs& a, const compare::Curve& sim, const compare::Curve& test, double t0,
+                             double t1) {
+  if (std::max(sim.t.front(), test.t.front()) >= std::min(sim.t.back(), test.t.back()))
+    return "the curves do not overlap in time: " + a.sim.spec + " covers " + span_text(sim) + ", " + a.test.spec +
+           " covers " + span_text(test) + " (SI units); check the time columns and units";
+  if (!(t1 > t0))
+    return "--from/--to leave nothing where both curves exist (" + std::to_string(t0) + " to " + std::to_string(t1) +
+           " s)";
+  const double samples = compare::uniform_count(t0, t1, 1.0 / a.rate);
+  if (samples > static_cast<double>(compare::kMaxRatingSamples)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "--rate %.6g Hz over %.6g..%.6g s gives %.4g samples, more than the %zu a rating takes: "
+                  "lower --rate (ISO/TS 18571 asks for 10 kHz) or narrow --from/--to",
+                  a.rate, t0, t1, samples, compare::kMaxRatingSamples);
+    return buf;
+  }
+  return "";
+}
+
 int compare_curves(const CompareArgs& a) {
   compare::Curve sim, test;
   try {
@@ -78,6 +106,10 @@ int compare_curves(const CompareArgs& a) {
   }
   const double t0 = std::max({a.from, sim.t.front(), test.t.front()});
   const double t1 = std::min({a.to, sim.t.back(), test.t.back()});
+  if (const std::string why = interval_problem(a, sim, test, t0, t1); !why.empty()) {
+    std::cerr << "occusim compare: " << why << "\n";
+    return kExitUsage;
+  }
   compare::Iso18571Rating r;
   try {
     const double dt = 1.0 / a.rate;

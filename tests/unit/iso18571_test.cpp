@@ -2,7 +2,10 @@
 // hand from the standard's definitions, and the published example.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <numbers>
 #include <stdexcept>
 
@@ -114,6 +117,54 @@ TEST(Iso18571, TimeWarpingAbsorbsALocalStretch) {
   for (int i = 0; i < n; ++i) plain += std::abs(cmp[i] - ref[i]), norm += std::abs(ref[i]);
   EXPECT_GT(plain / norm, 0.05);
   EXPECT_LT(magnitude_error(ref, cmp, 0.1), 0.01);
+}
+
+// The magnitude error of the banded warping (O(n * band) memory) against a brute-force DTW over the
+// full n x n matrix, with the band and the tie rule of magnitude_dtw.cpp: identical on random
+// curves, including integer-valued ones where ties between paths are frequent.
+double full_matrix_magnitude_error(const std::vector<double>& t, const std::vector<double>& c, double band) {
+  const std::size_t n = t.size();
+  const auto w = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(band * static_cast<double>(n))), 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> d(n, std::vector<double>(n, inf));
+  const auto at = [&](std::size_t i, std::size_t j) { return (i > j ? i - j : j - i) <= w ? d[i][j] : inf; };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if ((i > j ? i - j : j - i) > w) continue;
+      const double cost = (c[j] - t[i]) * (c[j] - t[i]);
+      const double diag = i > 0 && j > 0 ? at(i - 1, j - 1) : inf, up = i > 0 ? at(i - 1, j) : inf,
+                   left = j > 0 ? at(i, j - 1) : inf;
+      d[i][j] = i == 0 && j == 0 ? cost : cost + std::min({diag, up, left});
+    }
+  double diff = 0.0, norm = 0.0;
+  for (std::size_t i = n - 1, j = n - 1;;) {
+    diff += std::abs(c[j] - t[i]), norm += std::abs(t[i]);
+    if (i == 0 && j == 0) break;
+    const double diag = i > 0 && j > 0 ? at(i - 1, j - 1) : inf, up = i > 0 ? at(i - 1, j) : inf,
+                 left = j > 0 ? at(i, j - 1) : inf;
+    if (diag <= up && diag <= left) --i, --j;
+    else if (up <= left) --i;
+    else --j;
+  }
+  if (norm == 0.0) return diff == 0.0 ? 0.0 : inf;
+  return diff / norm;
+}
+
+TEST(Iso18571, BandedWarpingEqualsTheFullMatrix) {
+  std::mt19937 rng(1818);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> small(-2, 2), length(3, 160);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int n = length(rng);
+    std::vector<double> t(n), c(n);
+    for (int i = 0; i < n; ++i) {
+      t[i] = trial % 2 ? u(rng) : small(rng);
+      c[i] = trial % 2 ? u(rng) : small(rng);
+    }
+    for (double band : {0.0, 0.03, 0.1, 0.35, 1.0})
+      EXPECT_EQ(magnitude_error(t, c, band), full_matrix_magnitude_error(t, c, band))
+          << "trial " << trial << " n " << n << " band " << band;
+  }
 }
 
 TEST(Iso18571, GradesAndScoreShape) {

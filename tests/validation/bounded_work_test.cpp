@@ -114,5 +114,36 @@ TEST(BoundedWork, PulseResampledOntoTooManyPointsIsRefusedAtItsKey) {
   EXPECT_TRUE(has(c, "scenario.yaml:14:68: vehicle.pulse.x.resample: ")) << c.output;
 }
 
+// Two curves for `compare`: 0..0.2 s at 1 kHz, the second from `t0`.
+fs::path write_curves(const fs::path& dir, double t0) {
+  std::ofstream a(dir / "a.csv"), b(dir / "b.csv");
+  a << "time [s],acc [m/s^2]\n";
+  b << "time [s],acc [m/s^2]\n";
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i * 1e-3;
+    a << t << "," << std::sin(30 * t) << "\n";
+    b << t0 + t << "," << std::sin(30 * (t0 + t)) << "\n";
+  }
+  return dir;
+}
+
+// fails before issue 18 (commit 63ae30c): 2e8 resampled points, a phase search and a time warping
+// of O(n^2) (hours, and 1.6e16 bytes for the warping).
+TEST(BoundedWork, CompareRateIsBounded) {
+  const fs::path dir = write_curves(test::fresh_temp_dir(), 0.0);
+  const Cmd c = run_cli("compare " + (dir / "a.csv").string() + ":acc " + (dir / "b.csv").string() + ":acc --rate 1e9");
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_TRUE(has(c, "--rate")) << c.output;
+  EXPECT_TRUE(has(c, "samples")) << c.output;
+}
+
+// fails before issue 18 (commit 63ae30c): the message spoke of a resampling interval.
+TEST(BoundedWork, CompareSaysWhenTheCurvesDoNotOverlap) {
+  const fs::path dir = write_curves(test::fresh_temp_dir(), 0.5);
+  const Cmd c = run_cli("compare " + (dir / "a.csv").string() + ":acc " + (dir / "b.csv").string() + ":acc");
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_TRUE(has(c, "do not overlap")) << c.output;
+}
+
 }  // namespace
 }  // namespace occusim

@@ -63,13 +63,15 @@ std::optional<SiUnit> si_unit(const std::string& unit) {
   return it->second;
 }
 
+double uniform_count(double t0, double t1, double dt) { return std::floor((t1 - t0) / dt + 1e-9) + 1.0; }
+
 std::vector<double> resample_uniform(const Curve& c, double t0, double t1, double dt) {
   const double slack = 1e-9 * std::max(1.0, std::abs(t1));
   if (!(dt > 0.0) || t1 <= t0 || t0 < c.t.front() - slack || t1 > c.t.back() + slack)
     throw std::invalid_argument("resample: the interval [" + std::to_string(t0) + ", " + std::to_string(t1) +
                                 "] s is not inside the curve's [" + std::to_string(c.t.front()) + ", " +
                                 std::to_string(c.t.back()) + "] s");
-  const auto n = static_cast<std::size_t>(std::floor((t1 - t0) / dt + 1e-9)) + 1;
+  const auto n = static_cast<std::size_t>(uniform_count(t0, t1, dt));
   std::vector<double> out(n);
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {

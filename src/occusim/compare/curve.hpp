@@ -28,6 +28,10 @@ struct SiUnit {
 };
 std::optional<SiUnit> si_unit(const std::string& unit);
 
+// The number of grid points t0 + i * dt in [t0, t1] (resample_uniform's), as a double so that a
+// huge count does not overflow: floor((t1 - t0) / dt + 1e-9) + 1.
+double uniform_count(double t0, double t1, double dt);
+
 // y at t0 + i * dt, i = 0 .. floor((t1 - t0) / dt + 1e-9), by linear interpolation; the grid must
 // lie inside [c.t.front(), c.t.back()] (throws std::invalid_argument otherwise).
 std::vector<double> resample_uniform(const Curve& c, double t0, double t1, double dt);

@@ -27,6 +27,9 @@ Iso18571Rating iso18571(std::span<const double> reference, std::span<const doubl
                                 std::to_string(reference.size()) + " and " +
                                 std::to_string(comparison.size()) + "); resample them onto one grid");
   if (reference.size() < 3) throw std::invalid_argument("ISO/TS 18571: fewer than 3 samples");
+  if (reference.size() > kMaxRatingSamples)
+    throw std::invalid_argument("ISO/TS 18571: " + std::to_string(reference.size()) + " samples, more than the " +
+                                std::to_string(kMaxRatingSamples) + " a rating takes");
   if (!(dt > 0.0)) throw std::invalid_argument("ISO/TS 18571: the sampling interval must be positive");
   Iso18571Rating r;
   r.corridor = corridor_score(reference, comparison, p);

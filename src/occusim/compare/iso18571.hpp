@@ -22,6 +22,7 @@
 // Both signals must be sampled on the same uniform grid (the standard asks for 10 kHz; see
 // resample.hpp). Every function here is pure.
 #pragma once
+#include <cstddef>
 #include <span>
 #include <string>
 #include <vector>
@@ -80,12 +81,18 @@ std::vector<double> smoothed_derivative(std::span<const double> y, double dt, in
 double slope_error(std::span<const double> reference, std::span<const double> comparison, double dt,
                    int points);
 
+// The most samples a rating takes (issue 18, item 10): the phase search and the time warping cost
+// O(N^2 eps_P) and O(N^2 band) operations and the warping N (2 band N + 1) / 4 bytes, 125 MB here
+// (5 s at the standard's 10 kHz). `occusim compare` refuses a longer interval or a higher --rate.
+constexpr std::size_t kMaxRatingSamples = 50000;
+
 // ---- the whole rating (iso18571.cpp) ----------------------------------------------------------
 // Score of a relative error e against the error eps that scores zero: ((eps - e) / eps)^k, clipped to
 // [0, 1] (the standard's form for the phase, magnitude and slope scores).
 double error_score(double e, double eps, double k);
 std::string iso18571_grade(double overall);
-// Throws std::invalid_argument unless both signals have the same length >= 3 and dt > 0.
+// Throws std::invalid_argument unless both signals have the same length, from 3 to
+// kMaxRatingSamples, and dt > 0.
 Iso18571Rating iso18571(std::span<const double> reference, std::span<const double> comparison, double dt,
                         const Iso18571Params& p = {});
 
