@@ -1,6 +1,10 @@
 // `occusim injury CSV`: the injury criteria of any time history (a run's channels.csv, or measured
 // test data with its own column names), the same evaluation as `occusim run` (injury/evaluate.hpp).
 #include <algorithm>
+#include <charconv>
+#include <stdexcept>
+#include <system_error>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -46,6 +50,19 @@ bool columns_ok(const injury::TimeHistory& h, const std::vector<std::string>& co
   return true;
 }
 
+// The filter class of `--peak COLUMN:CFC`: a positive, finite number of Hz, the whole text (issue 18,
+// item 14: CFC 0 or NaN had left the channel unfiltered silently, "abc" said only "stod").
+double peak_cfc(const std::string& option, const std::string& text) {
+  double cfc = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, cfc);
+  if (ec != std::errc() || ptr != end || !std::isfinite(cfc) || !(cfc > 0.0))
+    throw std::runtime_error("--peak " + option + ": the filter class \"" + text +
+                             "\" is not a positive number of Hz; expected COLUMN or COLUMN:CFC, e.g. " +
+                             "COLUMN:60 (belts), 180, 600 or 1000 (SAE J211-1)");
+  return cfc;
+}
+
 bool given(const InjuryArgs& a, const std::string& opt) {
   return std::find(a.given.begin(), a.given.end(), opt) != a.given.end();
 }
@@ -70,7 +87,7 @@ injury::ChannelMap channel_map(const InjuryArgs& a, const injury::TimeHistory& h
   for (const auto& p : a.peaks) {
     const auto colon = p.rfind(':');
     const std::string name = colon == std::string::npos ? p : p.substr(0, colon);
-    const double cfc = colon == std::string::npos ? 60.0 : std::stod(p.substr(colon + 1));
+    const double cfc = colon == std::string::npos ? 60.0 : peak_cfc(p, p.substr(colon + 1));
     columns_ok(h, {name}, true);
     m.peaks.push_back({name, cfc});
   }

@@ -145,5 +145,46 @@ TEST(BoundedWork, CompareSaysWhenTheCurvesDoNotOverlap) {
   EXPECT_TRUE(has(c, "do not overlap")) << c.output;
 }
 
+// fails before issue 18 (commit 63ae30c): CFC 0 and NaN left the channel unfiltered without a word,
+// a negative class was used, and "COL:abc" said only "stod".
+TEST(BoundedWork, InjuryPeakNeedsAPositiveFilterClass) {
+  const fs::path dir = write_curves(test::fresh_temp_dir(), 0.0);
+  for (const std::string cfc : {"0", "-60", "nan", "abc", "60x"}) {
+    const Cmd c = run_cli("injury " + (dir / "a.csv").string() + " --peak acc:" + cfc);
+    EXPECT_EQ(c.exit_code, 1) << cfc << ": " << c.output;
+    EXPECT_TRUE(has(c, "--peak acc:" + cfc + ": ")) << c.output;
+    EXPECT_TRUE(has(c, "positive")) << c.output;
+  }
+  const Cmd ok = run_cli("injury " + (dir / "a.csv").string() + " --peak acc:60");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+// fails before issue 18 (commit 63ae30c): head accelerations of 1e300 (a unit mistake) gave HIC
+// `value: null` and `pass: false` without a reason.
+TEST(BoundedWork, InjuryExplainsAValueThatIsNull) {
+  const fs::path dir = test::fresh_temp_dir();
+  {
+    std::ofstream f(dir / "huge.csv");
+    f << "time [s],head.cg.acc.inertial.x [m/s^2],head.cg.acc.inertial.y [m/s^2],head.cg.acc.inertial.z [m/s^2]\n";
+    for (int i = 0; i <= 2000; ++i) f << i * 1e-4 << "," << (i > 1000 ? "1e300" : "0") << ",0,0\n";
+  }
+  const Cmd c = run_cli("injury " + (dir / "huge.csv").string() + " --json " + (dir / "i.json").string());
+  std::ifstream in(dir / "i.json");
+  ASSERT_TRUE(in) << c.output;
+  const auto j = nlohmann::json::parse(in);
+  int nulls = 0;
+  for (const auto& cr : j["injury"]["criteria"])
+    if (cr["value"].is_null()) {
+      ++nulls;
+      ASSERT_TRUE(cr.contains("error")) << cr.dump();
+      const std::string why = cr["error"].get<std::string>();
+      EXPECT_NE(why.find("not finite"), std::string::npos) << why;
+      EXPECT_NE(why.find("head.cg.acc.inertial.x"), std::string::npos) << why;
+      EXPECT_NE(why.find("0.1001"), std::string::npos) << why;  // where the column peaks
+    }
+  EXPECT_EQ(nulls, 2) << j.dump(2);  // HIC15 and HIC36
+  EXPECT_EQ(c.exit_code, 1) << c.output;  // a criterion not computed, as for a too-low rate
+}
+
 }  // namespace
 }  // namespace occusim

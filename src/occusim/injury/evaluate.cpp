@@ -1,6 +1,7 @@
 #include "occusim/injury/evaluate.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -171,6 +172,40 @@ std::vector<PeakValue> peaks(const Context& ctx, const ChannelMap& m) {
   return out;
 }
 
+// The columns a criterion read, from its channel text ("a, b, c (resultant)").
+std::vector<std::string> criterion_columns(const std::string& channel) {
+  std::string text = channel;
+  if (const auto p = text.find(" ("); p != std::string::npos) text.resize(p);
+  std::vector<std::string> out;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(", ", start);
+    out.push_back(text.substr(start, comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 2;
+  }
+}
+
+// Why a criterion came out infinite or NaN (JSON `value: null`; issue 18, item 14): the sample of
+// largest magnitude among its columns, which overflowed the criterion (a unit or scale mistake).
+std::string non_finite_reason(const TimeHistory& h, const Criterion& c) {
+  std::string column;
+  double peak = -1.0, at = 0.0;
+  for (const auto& name : criterion_columns(c.channel)) {
+    const int k = h.find(name);
+    if (k < 0) continue;
+    const auto& x = h.columns[static_cast<std::size_t>(k)];
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double v = std::isfinite(x[i]) ? std::abs(x[i]) : std::numeric_limits<double>::infinity();
+      if (v > peak) peak = v, column = name, at = h.t0 + static_cast<double>(i) * h.dt;
+    }
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " reaches %.6g at t = %.6g s", peak, at);
+  return "not computed: the value is not finite" +
+         (column.empty() ? std::string() : "; column " + column + buf) +
+         ", too large for the criterion (check the channel's unit and scale)";
+}
+
 }  // namespace
 
 Evaluation evaluate(const TimeHistory& h, const ChannelMap& m, bool filter) {
@@ -185,6 +220,8 @@ Evaluation evaluate(const TimeHistory& h, const ChannelMap& m, bool filter) {
   femur(ctx, m.femur_right, "femur_right", e.criteria);
   bric_criterion(ctx, m, e.criteria);
   e.peaks = peaks(ctx, m);
+  for (Criterion& c : e.criteria)
+    if (!std::isfinite(c.value) && c.error.empty()) c.error = non_finite_reason(h, c), c.pass.reset();
   return e;
 }
 
