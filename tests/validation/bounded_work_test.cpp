@@ -186,5 +186,17 @@ TEST(BoundedWork, InjuryExplainsAValueThatIsNull) {
   EXPECT_EQ(c.exit_code, 1) << c.output;  // a criterion not computed, as for a too-low rate
 }
 
+// fails before issue 18 (commit 63ae30c): Dopri5's blow-up on the stiff floor was reported as a
+// singular mass matrix, with the hint for a degenerate inertia.
+TEST(BoundedWork, Dopri5BlowUpOnAStiffContactGetsTheContactHint) {
+  const fs::path dir = test::fresh_temp_dir();
+  const fs::path f = write_scenario(dir, ball_yaml("0.2", "{method: dopri5, max_step: 1.0e-3}", "{rate: 1000}", "1.0e13"));
+  const Cmd c = run_cli("run -q " + f.string() + " -o " + (dir / "out").string());
+  if (c.exit_code == 0) GTEST_SKIP() << "dopri5 resolved the contact: " << c.output;
+  EXPECT_EQ(c.exit_code, 3) << c.output;
+  EXPECT_FALSE(has(c, "singular mass matrix")) << c.output;
+  EXPECT_TRUE(has(c, "contact stiffness too high for the step")) << c.output;
+}
+
 }  // namespace
 }  // namespace occusim

@@ -5,8 +5,21 @@
 namespace occusim::sim {
 
 namespace {
-Outcome failure(const System& sys, integrate::StepStatus st) {
-  if (sys.singular) return Outcome::SingularMassMatrix;
+// Whether the mass matrix is regular at the last accepted state: then a singular one met during the
+// step was at a trial state thrown far off by a blow-up (a stiff contact's force of 1e20 N), not
+// a property of the model, and the failure is the blow-up's (issue 18, item 14; RK4 sees the
+// same blow-up as a non-finite state). Allocates a Data, once, after the failure.
+bool regular_at_accepted(const System& sys, double t, const VecX& y_accepted) {
+  model::State s = sys.initial;
+  model::unpack(y_accepted, t, s);
+  model::normalize_quaternions(sys.m, s);
+  model::Data d(sys.m);
+  return dynamics::forward_dynamics(sys.m, s, d, sys.formulation);
+}
+
+Outcome failure(const System& sys, integrate::StepStatus st, double t, const VecX& y_accepted) {
+  if (sys.singular && !regular_at_accepted(sys, t, y_accepted)) return Outcome::SingularMassMatrix;
+  if (sys.singular) return Outcome::NonFinite;
   switch (st) {
     case integrate::StepStatus::NonFinite: return Outcome::NonFinite;
     case integrate::StepStatus::TooManySteps: return Outcome::TooManySteps;
@@ -34,7 +47,7 @@ Result run_dopri5(System& sys, const Options& opt, const Observer& observe, cons
     while (r.completed() && stepper.t() < t_end) {
       const integrate::StepStatus st = stepper.step(sys, t_end);
       if (st != integrate::StepStatus::Accepted) {
-        r.outcome = failure(sys, st);
+        r.outcome = failure(sys, st, stepper.t(), stepper.y());
         break;
       }
       // The projection moves y by O(tolerance); the FSAL derivative is kept (see dopri5.hpp).
