@@ -198,5 +198,31 @@ TEST(BoundedWork, Dopri5BlowUpOnAStiffContactGetsTheContactHint) {
   EXPECT_TRUE(has(c, "contact stiffness too high for the step")) << c.output;
 }
 
+// fails before issue 18 (commit 63ae30c): a belt point at 1e308 gave inf/nan belt columns, exit 0
+// and complete: true.
+TEST(BoundedWork, NonFiniteOutputStopsTheRunNamingTheChannel) {
+  const fs::path dir = test::fresh_temp_dir();
+  const std::string belt = "belts:\n  - name: lap\n    points:\n      - {vehicle: [1.0e308, 0, 0.03]}\n"
+                           "      - {segment: ball, point: [0, 0, 0.05]}\n      - {vehicle: [0, 0.3, 0.03]}\n"
+                           "    stiffness: 1.0e4\n";
+  const fs::path f = write_scenario(dir, ball_yaml("0.05", "{method: rk4, step: 1.0e-5}", "{rate: 1000}", "1.0e5", belt));
+  const Cmd c = run_cli("run -q " + f.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(c.exit_code, 3) << c.output;
+  EXPECT_TRUE(has(c, "not finite")) << c.output;
+  EXPECT_TRUE(has(c, "belt.lap")) << c.output;
+  EXPECT_TRUE(has(c, "t = 0")) << c.output;
+  std::ifstream in(dir / "out" / "summary.json");
+  ASSERT_TRUE(in);
+  EXPECT_EQ(nlohmann::json::parse(in)["complete"], false);
+  // Every row written is finite.
+  std::ifstream csv(dir / "out" / "channels.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    if (line.rfind('#', 0) == 0) continue;
+    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+  }
+}
+
 }  // namespace
 }  // namespace occusim

@@ -153,7 +153,11 @@ std::string diagnose_failure(const model::Model& m, const model::Data& d, const 
   if (e >= 0)
     msg << "; force element at fault: " << channel << " (" << value << " " << m.element_channels[e].unit
         << " at t = " << at << " s)";
-  msg << "; hint: " << hint_for(m, d, r, channel, r.outcome);
+  if (e >= 0 && !std::isfinite(value) && r.t_end == 0.0)  // broken from the start: not a matter of steps
+    msg << "; hint: the element's value is not finite at the start of the run: check its points and "
+           "parameters for absurd values (units?)";
+  else
+    msg << "; hint: " << hint_for(m, d, r, channel, r.outcome);
   return msg.str();
 }
 

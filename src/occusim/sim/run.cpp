@@ -1,6 +1,8 @@
 #include "occusim/sim/run.hpp"
 
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "occusim/dynamics/joint_loads.hpp"
 #include "occusim/sim/system.hpp"
@@ -45,6 +47,14 @@ void emit(System& sys, const VecX& y, double t, const Observer& observe, Result&
   dynamics::joint_loads(sys.m, sys.scratch, sys.d);  // accelerations and transmitted joint loads
   check_bryant_singularity(sys.m, sys.scratch, r);
   check_swing_singularity(sys.m, sys.d, t, r);
+  if (const std::string channel = non_finite_output(sys.m, sys.d); !channel.empty()) {
+    r.outcome = Outcome::NonFinite;  // the sample is not written: every row written is finite
+    r.t_end = t;
+    std::ostringstream msg;
+    msg << "numerical failure at t = " << t << " s: output channel " << channel << " is not finite";
+    r.message = msg.str();  // diagnose_failure() adds the segment, the element at fault and a hint
+    return;
+  }
   if (!sys.d.udot.allFinite()) {
     r.outcome = Outcome::NonFinite;
     r.t_end = t;

@@ -2,6 +2,7 @@
 #pragma once
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "occusim/dynamics/forward_dynamics.hpp"
@@ -87,8 +88,12 @@ void project(System& sys, VecX& y);
 
 // Samples one output at (t, y): projects quaternions, evaluates dynamics and accelerations,
 // checks for warnings, calls the observer.
-// Stops (r.outcome NonFinite / RunawayEnergy) when the sample is broken or its energy runs away.
+// Stops (r.outcome NonFinite / RunawayEnergy) when the sample is broken, one of its output
+// channels would not be finite (then the observer is not called), or its energy runs away.
 void emit(System& sys, const VecX& y, double t, const Observer& observe, Result& r);
+// The name (or name prefix) of the first output channel that would not be finite for the sample in
+// d (forward dynamics and joint loads evaluated), or "" when all are (finite_output.cpp).
+std::string non_finite_output(const model::Model& m, const model::Data& d);
 // True (r set to Interrupted at time t) when Options::stop asks the run to stop.
 bool stop_requested(const Options& opt, Result& r, double t);
 
