@@ -131,6 +131,12 @@ if(OCCUSIM_FUZZ)
   add_executable(occusim_fuzz_run_files fuzz/run_files_fuzz.cpp)
   target_link_libraries(occusim_fuzz_run_files PRIVATE occusim_core)
   target_link_options(occusim_fuzz_run_files PRIVATE -fsanitize=fuzzer)
+  # What `occusim run` does after loading, in memory: settle, run, sample every channel, injury.
+  add_executable(occusim_fuzz_run fuzz/run_fuzz.cpp)
+  target_link_libraries(occusim_fuzz_run PRIVATE occusim_core)
+  target_link_options(occusim_fuzz_run PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(occusim_fuzz_run PRIVATE
+    OCCUSIM_FUZZ_CSV_DIR="${CMAKE_SOURCE_DIR}/tests/data/scenarios")
 endif()
 
 enable_testing()

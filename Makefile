@@ -25,20 +25,23 @@ test-sanitize: setup
 	cmake --build --preset asan-ubsan -j$(JOBS)
 	ctest --preset asan-ubsan
 
-# libFuzzer for FUZZ_SECONDS per target (clang; build dir build-fuzz): the scenario loader (seeds: the
-# shipped scenarios and tests/data), then what `occusim plot`/`report` read back (plots.json NUL
-# summary.json; seeds: fuzz/seeds/run_files). New inputs go to build-fuzz/corpus*, crashes to build-fuzz/crashes.
+# libFuzzer for FUZZ_SECONDS per target (clang; build dir build-fuzz): the scenario loader and the
+# in-memory run of what loads (seeds: the shipped scenarios and tests/data), then what `occusim
+# plot`/`report` read back (plots.json NUL summary.json; seeds: fuzz/seeds/run_files). New inputs go to build-fuzz/corpus*, crashes to build-fuzz/crashes.
 FUZZ_SECONDS ?= 60
 fuzz:
 	@bash scripts/setup.sh fuzz
 	cmake --preset fuzz
 	cmake --build --preset fuzz -j$(JOBS)
-	mkdir -p build-fuzz/corpus build-fuzz/corpus-run-files build-fuzz/crashes build-fuzz/seeds
+	mkdir -p build-fuzz/corpus build-fuzz/corpus-run build-fuzz/corpus-run-files build-fuzz/crashes build-fuzz/seeds
 	cp scenarios/*.yaml build-fuzz/seeds/ 2>/dev/null || true
 	for f in $$(find tests/data -name '*.yaml'); do cp $$f build-fuzz/seeds/$$(echo $$f | tr / _); done
 	build-fuzz/occusim_fuzz_scenario -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	  -dict=fuzz/scenario.dict -artifact_prefix=build-fuzz/crashes/ -print_final_stats=1 \
 	  build-fuzz/corpus build-fuzz/seeds
+	build-fuzz/occusim_fuzz_run -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  -dict=fuzz/scenario.dict -artifact_prefix=build-fuzz/crashes/run- -print_final_stats=1 \
+	  build-fuzz/corpus-run build-fuzz/seeds
 	build-fuzz/occusim_fuzz_run_files -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	  -artifact_prefix=build-fuzz/crashes/run-files- -print_final_stats=1 \
 	  build-fuzz/corpus-run-files fuzz/seeds/run_files

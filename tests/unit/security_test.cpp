@@ -207,6 +207,17 @@ TEST(Security, DeeplyNestedJsonIsAnError) {
   EXPECT_NE(c.output.find("nested deeper than"), std::string::npos) << c.output.substr(0, 500);
 }
 
+// Found by fuzz/run_files_fuzz.cpp: a number beyond double (7e070042) made nlohmann-json throw
+// out_of_range, not parse_error, and `occusim report` ended in std::terminate.
+TEST(Security, JsonNumberOverflowIsAnError) {
+  const fs::path dir = test::fresh_temp_dir();
+  small_run(dir);
+  write(dir / "summary.json", "{\"title\": 7e070042}");
+  const Cmd c = run_cli("report " + dir.string());
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_NE(c.output.find("summary.json: not valid JSON"), std::string::npos) << c.output;
+}
+
 // Item 12: a device, FIFO or directory is refused at once, never read (timeout guards a hang).
 TEST(Security, NonRegularInputsAreRefusedAtOnce) {
   const fs::path dir = test::fresh_temp_dir();

@@ -25,7 +25,7 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
   } catch (const TooDeep&) {
     throw std::runtime_error(source + ": not valid here: JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
                              " levels (far deeper than any file occusim writes)");
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for a number like 7e070042
     throw std::runtime_error(source + ": not valid JSON: " + e.what());
   }
 }

@@ -1,0 +1,59 @@
+// libFuzzer target over what `occusim run` does after loading (docs/reliability.md "Fuzzing"): a
+// scenario that loads and whose estimated work is small (scenario::estimate_work) is settled and
+// run in memory, every output sample computed (output::sample) and recorded for the injury
+// criteria, as `occusim run` does, only without files. Any outcome is fine (complete, numerical
+// failure, a BeltFitError); a crash, a sanitizer report or a hang is a finding. Mutated force
+// laws, tables, NaN angles and absurd geometry reach the force elements this way, not only the
+// loader. CSV pulse paths resolve against tests/data/scenarios.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "occusim/forces/belt.hpp"
+#include "occusim/output/channels.hpp"
+#include "occusim/output/injury_channels.hpp"
+#include "occusim/scenario/run_options.hpp"
+#include "occusim/scenario/scenario.hpp"
+#include "occusim/scenario/work_estimate.hpp"
+#include "occusim/sim/run.hpp"
+#include "occusim/sim/settle.hpp"
+
+namespace {
+
+// Far below the command line's limits: a fuzz input must run in well under the 10 s timeout.
+constexpr double kFuzzMaxSteps = 2e4;
+constexpr double kFuzzMaxValues = 2e6;
+
+void run_in_memory(const occusim::scenario::Scenario& sc) {
+  namespace os = occusim;
+  const auto channels = os::output::channel_list(sc.model);
+  const auto w = os::scenario::estimate_work(sc, channels.size());
+  if (!os::scenario::work_limit_errors(sc, w).empty()) return;  // `occusim run` refuses these too
+  if (w.steps + w.settle_steps > kFuzzMaxSteps || w.values > kFuzzMaxValues) return;
+  os::sim::Options opt = os::scenario::run_options(sc);
+  os::sim::SettleResult settled = os::sim::settle(sc.model, opt, os::scenario::settle_options(sc));
+  if (!settled.run.completed()) return;
+  std::vector<double> row(channels.size());
+  os::output::InjuryRecorder injury(channels, os::output::injury_channel_map(sc.model, sc.injury));
+  const os::model::Model& fitted = settled.model;
+  (void)os::sim::run(fitted, settled.state, opt, [&](const os::model::State& s, const os::model::Data& d) {
+    os::output::sample(fitted, s, d, row);
+    injury.record(row);
+  });
+  (void)injury.evaluate(sc.output.rate);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    run_in_memory(occusim::scenario::load_string(text, "fuzz.yaml", OCCUSIM_FUZZ_CSV_DIR));
+  } catch (const occusim::scenario::ScenarioError&) {
+    // the expected outcome for bad input
+  } catch (const occusim::forces::BeltFitError&) {
+    // a pretensioner longer than the settled belt: a scenario error of `occusim run` (exit 2)
+  }
+  return 0;
+}
