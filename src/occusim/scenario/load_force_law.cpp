@@ -64,14 +64,21 @@ bool read_friction(Reader& r, const Field& f, model::Friction& out) {
   return r.error_count() == errors;
 }
 
+bool is_channel_name(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return (c < 0x80 && std::isalnum(c)) || c == '_' || c == '-';  // ASCII only: isalnum is locale-dependent
+  });
+}
+
+std::string channel_name_error(const std::string& s) {
+  return "\"" + s + "\" is not a valid name: use letters, digits, '_' and '-' (it becomes part of channel names)";
+}
+
 std::optional<std::string> read_channel_name(Reader& r, const Field& f) {
   const auto s = r.string(f);
   if (!s) return std::nullopt;
-  const bool ok = !s->empty() && std::all_of(s->begin(), s->end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-';
-  });
-  if (ok) return s;
-  r.error(f, "\"" + *s + "\" is not a valid name: use letters, digits, '_' and '-' (it becomes part of channel names)");
+  if (is_channel_name(*s)) return s;
+  r.error(f, channel_name_error(*s));
   return std::nullopt;
 }
 
