@@ -296,5 +296,26 @@ TEST(ScenarioErrors, SuggestionsUseDamerauLevenshteinDistance) {
   EXPECT_EQ(suggest("velocity", keys), std::nullopt);
 }
 
+// ---- issue 18: robustness of the loader -----------------------------------------------------------
+
+// Item 14: normalising [1e308, 1e308, 0] overflowed (norm = inf, so the axis became zero and the
+// model failed at `segments`, not at the axis). With a scaled norm it is the direction (1, 1, 0).
+// Fails before issue 18 (commit 63ae30c).
+TEST(ScenarioIssue18, HugeDirectionComponentsAreNormalisedWithoutOverflow) {
+  const Scenario sc = load_string(R"(
+duration: 0.1
+segments:
+  - {name: a, parent: vehicle, joint: {type: free}, mass: 1, inertia: [1, 1, 1],
+     shape: {type: ellipsoid, semi_axes: [0.1, 0.1, 0.1]}}
+  - {name: b, parent: a, joint: {type: revolute, axis: [1e308, 1e308, 0]}, mass: 1, inertia: [1, 1, 1]}
+planes:
+  - {name: floor, point: [0, 0, 0.5], normal: [0, -1e308, -1e308], law: {stiffness: 1e5}}
+)", "axis.yaml");
+  const double h = std::sqrt(0.5);
+  expect_vec(sc.model.segments[1].axis1, {h, h, 0});
+  ASSERT_EQ(sc.model.planes.size(), 1u);
+  expect_vec(sc.model.planes[0].normal_V, {0, -h, -h});
+}
+
 }  // namespace
 }  // namespace occusim::scenario

@@ -12,6 +12,7 @@
 
 #include "occusim/scenario/load_parts.hpp"
 #include "occusim/scenario/scenario.hpp"
+#include "occusim/sim/run.hpp"
 
 namespace occusim::scenario {
 
@@ -63,6 +64,15 @@ void check_rk4_step(Reader& r, const Field& root, const IntegratorOptions& opt, 
               fmt(interval / std::max(1.0, std::ceil(ratio))) + " s");
 }
 
+// Dopri5 treats a step below sim::Options::min_step as a numerical failure, so a max_step below it
+// could never run (it failed at the start with a bare "Dopri5: need 0 < h_min <= h_max").
+void check_max_step(Reader& r, const Field& at, double max_step) {
+  const double floor = sim::Options{}.min_step;
+  if (max_step < floor)
+    r.error(at, fmt(max_step) + " s is below the smallest step the integrator takes, " + fmt(floor) +
+                    " s (a smaller step is a numerical failure)");
+}
+
 void read_integrator(Reader& r, const Field& root, IntegratorOptions& opt, double rate) {
   const auto f = r.optional(root, "integrator");
   if (f && r.expect_map(*f)) {
@@ -76,7 +86,7 @@ void read_integrator(Reader& r, const Field& root, IntegratorOptions& opt, doubl
         opt.method = *name == "rk4" ? IntegratorOptions::Method::Rk4 : IntegratorOptions::Method::Dopri5;
     r.get(*f, "rtol", opt.rtol, Limit::Positive);
     r.get(*f, "atol", opt.atol, Limit::Positive);
-    r.get(*f, "max_step", opt.max_step, Limit::Positive);
+    if (r.get(*f, "max_step", opt.max_step, Limit::Positive)) check_max_step(r, *r.optional(*f, "max_step"), opt.max_step);
     r.get(*f, "step", opt.step, Limit::Positive);
   }
   if (opt.method == IntegratorOptions::Method::Rk4) check_rk4_step(r, root, opt, rate);
@@ -200,13 +210,21 @@ Scenario load_string(const std::string& yaml_text, const std::string& file_name_
                      const std::string& base_dir_for_csv) {
   std::vector<Diagnostic> diagnostics;
   Reader r(file_name_for_messages, diagnostics);
-  YAML::Node doc;
+  std::vector<YAML::Node> docs;
   try {
-    doc = YAML::Load(yaml_text);
+    docs = YAML::LoadAll(yaml_text);
   } catch (const YAML::Exception& e) {
     r.error(e.mark, "", "YAML syntax error: " + e.msg);
     throw ScenarioError(diagnostics);
   }
+  // YAML::Load reads the first document only: what followed a `---` was silently ignored. (An
+  // empty document after a trailing `---` is harmless.)
+  for (std::size_t i = 1; i < docs.size(); ++i)
+    if (!docs[i].IsNull()) {
+      r.error(docs[i].Mark(), "", "a second YAML document (after `---`) is not read; a scenario file holds one document");
+      break;
+    }
+  const YAML::Node doc = docs.empty() ? YAML::Node() : docs[0];
   if (doc.IsNull())
     r.error(YAML::Mark::null_mark(), "", "the file is empty; expected a map of scenario keys");
   Scenario sc = doc.IsNull() ? Scenario{} : read_scenario(r, Field{doc, "", doc.Mark()}, base_dir_for_csv);

@@ -80,11 +80,11 @@ std::optional<std::string> read_name(Reader& r, const Field& item, std::vector<s
 std::optional<Vec3> read_unit_vector(Reader& r, const Field& f, const char* what) {
   const auto v = r.vec3(f);
   if (!v) return std::nullopt;
-  if (!(v->norm() > 1e-12)) {
+  if (!(v->stableNorm() > 1e-12)) {  // scaled: the plain norm of [1e308, 1e308, 0] overflows to inf
     r.error(f, std::string("expected a non-zero ") + what + ", found [0, 0, 0]");
     return std::nullopt;
   }
-  return v->normalized();
+  return v->stableNormalized();
 }
 
 // A segment that must have a contact ellipsoid.

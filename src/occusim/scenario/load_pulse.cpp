@@ -20,6 +20,9 @@ namespace {
 using units::kRadPerDeg;
 using units::kStandardGravity;  // the `g` unit
 constexpr double kMaxLinear = 1000.0 * kStandardGravity;  // beyond any crash pulse: almost surely a unit mistake
+// A vehicle's angular acceleration in a crash is of the order of 10^2 to 10^3 rad/s^2 (a rollover,
+// a yawing barrier impact); 10^5 is a unit mistake (deg for rad) with room to spare.
+constexpr double kMaxAngular = 1e5;  // [rad/s^2]
 
 struct Channel {
   const char* key;
@@ -200,13 +203,34 @@ std::optional<Unit> read_unit(Reader& r, const Field& ch, const Channel& c) {
   return std::nullopt;
 }
 
-void check_peak(Reader& r, const Field& ch, const model::Table& t) {
+// The first non-finite value of t (in SI units) at its time in seconds; nullopt if all are finite.
+std::optional<double> first_non_finite(const model::Table& t) {
+  for (std::size_t i = 0; i < t.y.size(); ++i)
+    if (!std::isfinite(t.y[i])) return t.x[i];
+  return std::nullopt;
+}
+
+// Overflow by `scale` or by differentiation (1e308 m, or a displacement over a femtosecond) would
+// make a NaN pulse that nothing else reports.
+bool check_finite(Reader& r, const Field& ch, const model::Table& t, bool derived) {
+  const auto at = first_non_finite(t);
+  if (!at) return true;
+  r.error(ch, (derived ? "the acceleration derived from this history at t = " + fmt(*at) + " s is not finite"
+                       : "value at t = " + fmt(*at) + " s is not finite after the unit and `scale`") +
+                  " (overflow): check `scale` and the values");
+  return false;
+}
+
+void check_peak(Reader& r, const Field& ch, const model::Table& t, bool linear) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < t.y.size(); ++i)
     if (std::abs(t.y[k]) < std::abs(t.y[i])) k = i;
-  if (std::abs(t.y[k]) > kMaxLinear)
+  if (linear && std::abs(t.y[k]) > kMaxLinear)
     r.error(ch, "peak acceleration " + fmt(t.y[k] / kStandardGravity) + " g (at t = " + fmt(t.x[k]) +
                     " s) exceeds 1000 g: check the unit");
+  if (!linear && std::abs(t.y[k]) > kMaxAngular)
+    r.error(ch, "peak angular acceleration " + fmt(t.y[k]) + " rad/s^2 (at t = " + fmt(t.x[k]) +
+                    " s) exceeds 1e5 rad/s^2 (5.7e6 deg/s^2): check the unit");
 }
 
 // The points of a channel, from `points` or a CSV file (the pulse's `csv`/`time_column` are defaults).
@@ -268,6 +292,7 @@ void read_channel(Reader& r, const Field& ch, const Field& pulse, const Channel&
   if (!ok || !unit) return;
   for (double& x : t.x) x *= time_scale;
   for (double& y : t.y) y *= unit->scale * scale;
+  if (!check_finite(r, ch, t, false)) return;
   k.resample *= time_scale;
   k.smooth *= time_scale;
   if (unit->order < 2 && t.x.size() < 3)
@@ -278,8 +303,9 @@ void read_channel(Reader& r, const Field& ch, const Field& pulse, const Channel&
     double rate0 = 0.0;
     t = derive_acceleration(t, unit->order, k, rate0);
     set_initial_rate(r, ch, c, rate0, v);
+    if (!check_finite(r, ch, t, true)) return;
   }
-  if (c.linear) check_peak(r, ch, t);
+  check_peak(r, ch, t, c.linear);
   (c.linear ? v.linear : v.angular)[c.index] = std::move(t);
 }
 }  // namespace

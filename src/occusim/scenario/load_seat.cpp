@@ -36,7 +36,7 @@ constexpr double kAxisToleranceDeg = 0.1;
 std::optional<Vec3> read_direction(Reader& r, const Field& f, const std::string& what) {
   const auto v = r.vec3(f);
   if (!v) return std::nullopt;
-  if (v->norm() > 1e-12) return v->normalized();
+  if (v->stableNorm() > 1e-12) return v->stableNormalized();  // scaled: [1e308, 1e308, 0] overflows norm()
   r.error(f, what + " is zero; give a direction (any length, normalized on input)");
   return std::nullopt;
 }

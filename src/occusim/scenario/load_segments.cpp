@@ -100,11 +100,11 @@ int resolve_parent(Reader& r, const Field& f, const SegmentSpec& self,
 std::optional<Vec3> read_direction(Reader& r, const Field& f) {
   const auto v = r.vec3(f);
   if (!v) return std::nullopt;
-  if (v->norm() < 1e-12) {
+  if (v->stableNorm() < 1e-12) {  // scaled: the plain norm of [1e308, 1e308, 0] overflows to inf
     r.error(f, "expected a non-zero direction, found [0, 0, 0]");
     return std::nullopt;
   }
-  return v->normalized();
+  return v->stableNormalized();
 }
 
 // `axis` (revolute, universal) and `axis2` (universal), in parent and intermediate axes.

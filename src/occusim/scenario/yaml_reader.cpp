@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <set>
 
 namespace occusim::scenario {
@@ -210,6 +211,11 @@ std::optional<double> Reader::number(const Field& f, Limit limit) {
   }
   if (!std::isfinite(v)) {
     error(f, "expected a finite number, found " + f.node.Scalar());
+    return std::nullopt;
+  }
+  if (v != 0.0 && std::abs(v) < std::numeric_limits<double>::min()) {  // 1/v overflows; no quantity is that small
+    error(f, "expected a number of magnitude at least " + fmt(std::numeric_limits<double>::min()) +
+                 " or 0, found " + f.node.Scalar() + " (a subnormal number)");
     return std::nullopt;
   }
   if (limit == Limit::Positive && !(v > 0.0)) {
