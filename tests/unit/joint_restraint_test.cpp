@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -161,6 +162,23 @@ TEST(JointRestraint, StopEngagesOnlyPastItsLimits) {
   EXPECT_NEAR(forces::axis_torque(ax, -20 * kRadPerDeg - e, 0.0), +(100 * e + 400 * e * e * e), 1e-12);
   EXPECT_NEAR(forces::axis_energy(ax, 50 * kRadPerDeg + e), 50 * e * e + 100 * e * e * e * e, 1e-12);
   EXPECT_EQ(forces::axis_energy(ax, 0.3), 0.0);
+}
+
+// Item 8 of issue 18: a NaN joint angle made the table's segment lookup return n - 1, so the
+// slope read one element past the end of the table (found under AddressSanitizer by mutation
+// fuzzing). The torque and energy are NaN (the run's NaN check stops it), and no element past the
+// end is read. Fails before issue 18 (commit 63ae30c) under AddressSanitizer (`make test-sanitize`).
+TEST(JointRestraint, NaNAngleOnATableReadsNoElementPastItsEnd) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const model::Table& t : {model::Table{{0.0, 0.2, 0.5}, {0.0, 1.0, 4.0}},
+                                model::Table{{-0.4, 0.0, 0.2}, {-8.0, 0.0, 1.0}}}) {
+    RestraintAxis ax;
+    ax.table = t;
+    ax.table.x.shrink_to_fit();  // exactly n elements: a read past the end is one AddressSanitizer sees
+    ax.table.y.shrink_to_fit();
+    EXPECT_TRUE(std::isnan(forces::axis_elastic_torque(ax, nan)));
+    EXPECT_TRUE(std::isnan(forces::axis_energy(ax, nan)));
+  }
 }
 
 TEST(JointRestraint, TablesOddOrTwoSidedWithTheirIntegral) {

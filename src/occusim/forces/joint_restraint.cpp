@@ -25,7 +25,10 @@ std::size_t segment_of(const Table& t, double x) {
   const std::size_t n = t.x.size();
   if (x <= t.x.front()) return 0;
   if (x >= t.x[n - 1]) return n - 2;
-  return static_cast<std::size_t>(std::upper_bound(t.x.begin(), t.x.end(), x) - t.x.begin()) - 1;
+  // Clamped: a NaN angle compares false with everything, upper_bound gives end(), and segment n - 1
+  // made slope() read one element past the table (found under AddressSanitizer by fuzzing).
+  const auto above = static_cast<std::size_t>(std::upper_bound(t.x.begin(), t.x.end(), x) - t.x.begin());
+  return std::min(above, n - 1) - 1;
 }
 
 double slope(const Table& t, std::size_t i) { return (t.y[i + 1] - t.y[i]) / (t.x[i + 1] - t.x[i]); }

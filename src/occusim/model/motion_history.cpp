@@ -3,13 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace occusim::model {
+
+double resample_sample_count(double span, double step) { return std::floor(span / step + 1e-9) + 1.0; }
 
 Table resample_uniform(const Table& t, double step) {
   const double t0 = t.x.front(), t1 = t.x.back();
   if (step <= 0.0) step = (t1 - t0) / static_cast<double>(t.x.size() - 1);
-  const auto n = static_cast<std::size_t>(std::floor((t1 - t0) / step + 1e-9));
+  // Range-checked before it becomes an integer: a step of 1e-300 s gave 8e301 samples, whose cast
+  // to size_t is undefined (in practice 0: the pulse silently became zero).
+  const double count = resample_sample_count(t1 - t0, step);
+  if (!(count <= kMaxResampledPoints))
+    throw std::invalid_argument("resampling with step " + std::to_string(step) + " gives " +
+                                std::to_string(count) + " samples; at most 1e7");
+  const auto n = static_cast<std::size_t>(count) - 1;
   Table out;
   for (std::size_t i = 0; i <= n; ++i) out.x.push_back(t0 + static_cast<double>(i) * step);
   if (t1 - out.x.back() > 1e-9 * step) out.x.push_back(t1);  // keep the end
@@ -36,7 +45,11 @@ std::vector<double> moving_average(const std::vector<double>& y, std::size_t h) 
 Table smooth_moving_average(const Table& t, double window) {
   if (window <= 0.0 || t.x.size() < 3) return t;
   const double dx = (t.x.back() - t.x.front()) / static_cast<double>(t.x.size() - 1);
-  const auto h = static_cast<std::size_t>(std::lround(0.5 * window / dx));
+  // Half-width in samples, clamped before the conversion (lround of 1e300 is undefined); a half-width
+  // of n samples already averages everything (the window shrinks at the ends).
+  const double half = 0.5 * window / dx;
+  const std::size_t n = t.x.size();
+  const auto h = half < static_cast<double>(n) ? static_cast<std::size_t>(std::lround(half)) : n;
   Table out = t;
   out.y = moving_average(moving_average(t.y, h), h);
   return out;

@@ -29,7 +29,16 @@ DerivedMotion acceleration_from_displacement(const Table& displacement, double s
 // The cumulative trapezoidal integral of a velocity history, from 0 at its first time.
 Table displacement_from_velocity(const Table& velocity);
 
+// More samples than this are a mistake (a step in the wrong unit), not a pulse: the tables and the
+// integrator's breakpoints would not fit in memory.
+inline constexpr double kMaxResampledPoints = 1e7;
+
+// The number of samples of resample_uniform over `span` with `step` (> 0), as a double: compare it
+// with kMaxResampledPoints before it becomes an integer.
+double resample_sample_count(double span, double step);
+
 // y resampled onto t0 + i * step up to the last time (which is always included), linear interpolation.
+// Throws std::invalid_argument for more than kMaxResampledPoints samples.
 Table resample_uniform(const Table& t, double step);
 
 // Centred moving average over `window` (in x units), applied twice, shrinking at the ends.

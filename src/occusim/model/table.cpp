@@ -1,19 +1,24 @@
 #include "occusim/model/table.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace occusim::model {
 
 namespace {
-// Index i of the interval [x[i], x[i+1]) containing `at`; requires x.size() >= 2 and x[0] <= at < x.back().
+// Index i of the interval [x[i], x[i+1]) containing `at`, clamped to 0 .. n-2 whatever `at` is: a
+// NaN compares false with everything, so upper_bound gives end() and the unclamped index n - 1 read
+// x[n] (found under AddressSanitizer). Requires x.size() >= 2.
 std::size_t interval(const std::vector<double>& x, double at) {
-  const auto it = std::upper_bound(x.begin(), x.end(), at);
-  return static_cast<std::size_t>(it - x.begin()) - 1;
+  const auto above = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  return std::clamp<std::size_t>(above, 1, x.size() - 1) - 1;
 }
 }  // namespace
 
+// A NaN argument gives NaN (not an end value), so that the run's non-finite check stops there.
 double Table::operator()(double at) const {
   if (x.empty()) return 0.0;
+  if (std::isnan(at)) return at;
   if (at <= x.front()) return y.front();
   if (at >= x.back()) return y.back();
   const std::size_t i = interval(x, at);
@@ -22,6 +27,7 @@ double Table::operator()(double at) const {
 }
 
 double Table::slope(double at) const {
+  if (std::isnan(at)) return at;
   if (x.size() < 2 || at < x.front() || at >= x.back()) return 0.0;
   const std::size_t i = interval(x, at);
   return (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
@@ -29,6 +35,7 @@ double Table::slope(double at) const {
 
 double Table::integral(double at) const {
   if (x.empty()) return 0.0;
+  if (std::isnan(at)) return at;
   if (at <= x.front()) return (at - x.front()) * y.front();
   double sum = 0.0;  // trapezoids of the whole intervals below `at`, then the part of the last
   std::size_t i = 0;

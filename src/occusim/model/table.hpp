@@ -10,7 +10,7 @@ struct Table {
 
   bool empty() const { return x.empty(); }
   // Linear interpolation; outside [x.front(), x.back()] the end value is held.
-  // An empty table is zero everywhere.
+  // An empty table is zero everywhere; otherwise a NaN argument gives NaN (here and below).
   double operator()(double at) const;
   // Slope dy/dx at `at` (right-sided at breakpoints; zero outside the table).
   double slope(double at) const;

@@ -73,6 +73,15 @@ void check_max_step(Reader& r, const Field& at, double max_step) {
                     " s (a smaller step is a numerical failure)");
 }
 
+// The run casts duration * rate to an integer (sim::output_count): range-checked here first. 10^8
+// samples is 10^4 s at 10 kHz, far beyond a crash; more is a unit mistake.
+void check_output_count(Reader& r, const Field& root, double duration, double rate) {
+  const double count = std::floor(duration * rate + 1e-9) + 1.0;
+  if (count <= 1e8) return;
+  r.error(*r.optional(root, "duration"), fmt(duration) + " s at output.rate " + fmt(rate) + " Hz gives " +
+                                            fmt(count) + " output samples; at most 1e8");
+}
+
 void read_integrator(Reader& r, const Field& root, IntegratorOptions& opt, double rate) {
   const auto f = r.optional(root, "integrator");
   if (f && r.expect_map(*f)) {
@@ -180,6 +189,7 @@ Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir
     if (const auto v = r.number(*d, Limit::Positive)) sc.duration = *v;
   read_gravity(r, root, sc.model.gravity_I);
   read_output(r, root, sc.output);
+  if (sc.duration > 0.0) check_output_count(r, root, sc.duration, sc.output.rate);
   read_integrator(r, root, sc.integrator, sc.output.rate);
   read_settle(r, root, sc.settle);
   read_vehicle(r, root, base_dir, sc.model.vehicle);

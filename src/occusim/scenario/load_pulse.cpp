@@ -258,6 +258,18 @@ struct Conditioning {
   double resample = 0.0, smooth = 0.0;
 };
 
+// The resampling step must give a sample count that fits (model::kMaxResampledPoints): checked
+// here, as a double, so that the error names the key (the model throws only as a last resort).
+bool check_sample_count(Reader& r, const Field& ch, const model::Table& t, double step, double time_scale) {
+  const double count = model::resample_sample_count(t.x.back() - t.x.front(), step);
+  if (count <= model::kMaxResampledPoints) return true;
+  const char* unit = time_scale == 1.0 ? " s" : " ms";
+  r.error(*r.optional(ch, "resample"), "a step of " + fmt(step / time_scale) + unit + " over " +
+                                           fmt((t.x.back() - t.x.front()) / time_scale) + unit + " gives " +
+                                           fmt(count) + " samples; at most 1e7");
+  return false;
+}
+
 // A velocity or displacement history, in SI units, -> the acceleration table; sets the initial rate.
 model::Table derive_acceleration(const model::Table& t, int order, const Conditioning& k, double& rate0) {
   const model::Table x = order == 1 ? model::displacement_from_velocity(t) : t;
@@ -295,6 +307,7 @@ void read_channel(Reader& r, const Field& ch, const Field& pulse, const Channel&
   if (!check_finite(r, ch, t, false)) return;
   k.resample *= time_scale;
   k.smooth *= time_scale;
+  if (k.resample > 0.0 && !check_sample_count(r, ch, t, k.resample, time_scale)) return;
   if (unit->order < 2 && t.x.size() < 3)
     return r.error(ch, "a velocity or displacement history needs at least 3 points");
   if (unit->order == 2 && t.x.size() >= 2 && (k.resample > 0.0 || k.smooth > 0.0))
