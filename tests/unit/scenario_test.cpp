@@ -317,5 +317,51 @@ planes:
   expect_vec(sc.model.planes[0].normal_V, {0, -h, -h});
 }
 
+// n boxes named s0 .. s(n-1) on the vehicle, each `extra` appended to the item's map.
+std::string boxes(int n, const std::string& extra = "") {
+  std::string s = "segments:\n";
+  for (int i = 0; i < n; ++i)
+    s += "  - {name: s" + std::to_string(i) + ", parent: vehicle, joint: {type: free}, mass: 1, inertia: [1, 1, 1]" +
+         extra + "}\n";
+  return s;
+}
+
+// Item 10: a list of names in a message ("expected one of: ...") shows at most the 5 closest and
+// says how many more there are. Fails before issue 18 (commit 63ae30c): all 40 were listed.
+TEST(ScenarioIssue18, NameListsInMessagesShowAtMostFiveNames) {
+  const auto ds = errors_of("duration: 0.1\n" + boxes(40) + "injury: {head: s3x}\noutput: {lab_channels: [q]}\n");
+  ASSERT_EQ(ds.size(), 2u) << dump(ds);
+  for (const Diagnostic& d : ds) {
+    SCOPED_TRACE(d.str());
+    const std::string list = d.message.substr(d.message.find("expected one of: "));
+    EXPECT_EQ(std::count(list.begin(), list.end(), ','), 4) << list;
+    EXPECT_NE(list.find("(and 35 more)"), std::string::npos);
+  }
+  EXPECT_NE(ds[0].message.find("did you mean \"s3\"?"), std::string::npos);
+  EXPECT_NE(ds[0].message.find("expected one of: s3, "), std::string::npos);  // the closest first
+}
+
+// Item 10: the diagnostics are capped; the last one says how many were left out. Fails before
+// issue 18 (commit 63ae30c): 120 diagnostics.
+TEST(ScenarioIssue18, DiagnosticsAreCappedWithAndNMore) {
+  const auto ds = errors_of("duration: 0.1\n" + boxes(120, ", colour: red"));
+  ASSERT_EQ(ds.size(), kMaxDiagnostics + 1) << dump(ds);
+  EXPECT_EQ(ds[0].line, 3);
+  EXPECT_EQ(ds[kMaxDiagnostics - 1].path, "segments[" + std::to_string(kMaxDiagnostics - 1) + "].colour");
+  EXPECT_EQ(ds.back().str(), "inline.yaml: and " + std::to_string(120 - kMaxDiagnostics) +
+                                 " more errors (only the first " + std::to_string(kMaxDiagnostics) + " are shown)");
+}
+
+// Item 10: a suggestion is looked for only among names within 2 characters of the word's length
+// (farther ones are more than 2 edits away), and not at all for a word longer than 200 characters:
+// the edit distance costs the product of the lengths (a 1 MB key against a 1 MB name: 10^12).
+// Fails before issue 18 (commit 63ae30c): the long word got a suggestion.
+TEST(ScenarioIssue18, SuggestionsSkipHugeWords) {
+  const std::vector<std::string> names = {"pelvis", std::string(5000, 'a'), std::string(201, 'b')};
+  EXPECT_EQ(suggest("pelvs", names), "pelvis");
+  EXPECT_EQ(suggest(std::string(5001, 'a'), names), std::nullopt);
+  EXPECT_EQ(suggest(std::string(200, 'b'), names), std::nullopt);
+}
+
 }  // namespace
 }  // namespace occusim::scenario

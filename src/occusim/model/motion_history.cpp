@@ -29,14 +29,20 @@ Table resample_uniform(const Table& t, double step) {
 
 namespace {
 // One centred moving average of half-width h samples, h shrinking to the distance from the ends.
+// O(n) whatever h: as i advances, the window [i - k, i + k] (k = min(h, i, n-1-i)) only grows or
+// slides forward, so a running sum adds and drops samples at its ends instead of summing 2k + 1
+// samples anew (a long window over a long history was O(n h)). Summed in long double so that
+// the rounding of the additions and subtractions stays far below the data's.
 std::vector<double> moving_average(const std::vector<double>& y, std::size_t h) {
   const std::size_t n = y.size();
   std::vector<double> out(n);
+  std::size_t lo = 0, hi = 0;  // the running sum is over y[lo, hi)
+  long double sum = 0.0L;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = std::min({h, i, n - 1 - i});
-    double sum = 0.0;
-    for (std::size_t j = i - k; j <= i + k; ++j) sum += y[j];
-    out[i] = sum / static_cast<double>(2 * k + 1);
+    for (; hi < i + k + 1; ++hi) sum += y[hi];
+    for (; lo < i - k; ++lo) sum -= y[lo];
+    out[i] = static_cast<double>(sum / static_cast<long double>(2 * k + 1));
   }
   return out;
 }

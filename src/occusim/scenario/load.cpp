@@ -206,12 +206,18 @@ Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir
   return sc;
 }
 
-// Diagnostics of the scenario file first, each file's in line order (they are found key by key).
+// Diagnostics of the scenario file first, each file's in line order (they are found key by key);
+// the first kMaxDiagnostics of them, then one saying how many more there are.
 std::vector<Diagnostic> sorted(std::vector<Diagnostic> ds, const std::string& file) {
   std::stable_sort(ds.begin(), ds.end(), [&](const Diagnostic& a, const Diagnostic& b) {
     const bool fa = a.file != file, fb = b.file != file;
     return std::tie(fa, a.file, a.line, a.column) < std::tie(fb, b.file, b.line, b.column);
   });
+  if (ds.size() <= kMaxDiagnostics) return ds;
+  const std::size_t more = ds.size() - kMaxDiagnostics;
+  ds.resize(kMaxDiagnostics);
+  ds.push_back(Diagnostic{file, 0, 0, "", "and " + std::to_string(more) + " more errors (only the first " +
+                                               std::to_string(kMaxDiagnostics) + " are shown)"});
   return ds;
 }
 }  // namespace

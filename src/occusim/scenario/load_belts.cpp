@@ -99,7 +99,7 @@ std::optional<int> read_point_ref(Reader& r, const Field& f, const model::Belt& 
   const auto hint = suggest(*name, names);
   r.error(f, "unknown point \"" + *name + "\"; " + (hint ? "did you mean \"" + *hint + "\"? " : "") +
                  "expected a point index 0 to " + std::to_string(n - 1) +
-                 (names.empty() ? "" : " or one of the point names: " + join(names)));
+                 (names.empty() ? "" : " or one of the point names: " + closest_names(*name, names)));
   return std::nullopt;
 }
 

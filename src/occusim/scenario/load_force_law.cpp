@@ -91,8 +91,7 @@ std::optional<int> read_segment_ref(Reader& r, const Field& f, const model::Mode
   for (const auto& s : m.segments) names.push_back(s.name);
   std::string msg = "unknown segment \"" + *name + "\"";
   if (const auto near = suggest(*name, names)) msg += "; did you mean \"" + *near + "\"?";
-  msg += " expected one of:";
-  for (std::size_t i = 0; i < names.size(); ++i) msg += (i ? ", " : " ") + names[i];
+  msg += " expected one of: " + closest_names(*name, names);
   r.error(f, msg);
   return std::nullopt;
 }

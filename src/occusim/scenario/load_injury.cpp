@@ -19,7 +19,7 @@ void read_joint_ref(Reader& r, const Field& f, const model::Model& m, std::strin
   }
   std::string msg = "unknown joint \"" + *name + "\"";
   if (const auto near = suggest(*name, joints)) msg += "; did you mean \"" + *near + "\"?";
-  r.error(f, msg + " expected one of: " + join(joints));
+  r.error(f, msg + " expected one of: " + closest_names(*name, joints));
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ std::optional<int> read_joint_ref(Reader& r, const Field& f, const model::Model&
   const auto hint = suggest(*name, names);
   std::vector<std::string> joints(names.begin(), names.begin() + static_cast<long>(m.segments.size()));
   r.error(f, "unknown joint \"" + *name + "\"; " + (hint ? "did you mean \"" + *hint + "\"? " : "") +
-                 "expected a joint name (" + join(joints) + ") or a segment name");
+                 "expected a joint name (" + closest_names(*name, joints) + ") or a segment name");
   return std::nullopt;
 }
 

@@ -158,7 +158,7 @@ bool read_csv(Reader& r, const Field& ch, const Field& csv, const Field& pulse, 
   r.get(ch, "time_column", time_name);
   const int ti = column_index(header, time_name), vi = column_index(header, value_name);
   for (const auto& [idx, n] : {std::pair{ti, time_name}, std::pair{vi, value_name}})
-    if (idx < 0) r.error(csv, f.label + " has no column \"" + n + "\"; its columns are: " + join(header));
+    if (idx < 0) r.error(csv, f.label + " has no column \"" + n + "\"; its columns are: " + closest_names(n, header));
   if (ti < 0 || vi < 0) return false;
   return read_csv_rows(r, csv, f, {ti, vi}, out);
 }

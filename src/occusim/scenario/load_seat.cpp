@@ -95,7 +95,7 @@ std::optional<int> read_surface_ref(Reader& r, const Field& f, const std::vector
   }
   const auto hint = suggest(*name, names);
   r.error(f, "unknown seat surface \"" + *name + "\"; " + (hint ? "did you mean \"" + *hint + "\"? " : "") +
-                 (names.empty() ? "no valid surface is defined" : "expected one of: " + join(names)));
+                 (names.empty() ? "no valid surface is defined" : "expected one of: " + closest_names(*name, names)));
   return std::nullopt;
 }
 

@@ -93,7 +93,7 @@ int resolve_parent(Reader& r, const Field& f, const SegmentSpec& self,
   }
   const auto hint = suggest(*p, known);
   r.error(f, "unknown segment \"" + *p + "\"; " + (hint ? "did you mean \"" + *hint + "\"? " : "") +
-                 "expected \"vehicle\"" + (known.empty() ? "" : " or one of: " + join(known)));
+                 "expected \"vehicle\"" + (known.empty() ? "" : " or one of: " + closest_names(*p, known)));
   return -1;
 }
 

@@ -5,6 +5,7 @@
 //   scenario.yaml:42:5: segments[3].parent: unknown segment "torso2"; expected "vehicle" or one of: ...
 // The schema is documented in docs and in tests/data/scenarios/*.yaml; units are SI throughout.
 #pragma once
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -87,6 +88,10 @@ struct Scenario {
   // (forces::BeltFitError).
   std::vector<Diagnostic> pretensioner_sites;
 };
+
+// At most this many diagnostics are kept (the first in file order), then one "and N more errors":
+// a broken generated file can have an error per line, and nobody reads past the first screens.
+inline constexpr std::size_t kMaxDiagnostics = 50;
 
 // Thrown by load_file / load_string with every diagnostic found; what() joins them with newlines.
 class ScenarioError : public std::runtime_error {

@@ -107,13 +107,38 @@ std::string lower(std::string_view s) {
 }
 
 std::vector<std::string> to_strings(Names names) { return {names.begin(), names.end()}; }
+
+// Words longer than this get no suggestion: the edit distance costs the product of the lengths.
+constexpr std::size_t kMaxSuggestedLength = 200;
+
+// Edit distance, or 3 (too far for a suggestion) without computing it when the lengths differ by
+// more than 2 or a word is too long to be worth it.
+int near_distance(std::string_view a, std::string_view b) {
+  const std::size_t longer = std::max(a.size(), b.size()), shorter = std::min(a.size(), b.size());
+  if (longer - shorter > 2 || longer > kMaxSuggestedLength) return 3;
+  return lower(a) == lower(b) ? 0 : edit_distance(a, b);
+}
 }  // namespace
+
+std::string closest_names(std::string_view word, const std::vector<std::string>& names) {
+  if (names.size() <= kMaxListedNames) return join(names);
+  std::vector<std::pair<std::size_t, std::size_t>> ranked;  // (length-bounded distance, index)
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::size_t gap = std::max(word.size(), names[i].size()) - std::min(word.size(), names[i].size());
+    const bool cheap = std::max(word.size(), names[i].size()) <= kMaxSuggestedLength;
+    ranked.emplace_back(cheap ? static_cast<std::size_t>(edit_distance(word, names[i])) : gap, i);
+  }
+  std::partial_sort(ranked.begin(), ranked.begin() + kMaxListedNames, ranked.end());
+  std::vector<std::string> shown;
+  for (std::size_t i = 0; i < kMaxListedNames; ++i) shown.push_back(names[ranked[i].second]);
+  return join(shown) + " (and " + std::to_string(names.size() - kMaxListedNames) + " more)";
+}
 
 std::optional<std::string> suggest(std::string_view word, const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
   int best_d = 3;
   for (const std::string& c : candidates) {
-    const int d = lower(word) == lower(c) ? 0 : edit_distance(word, c);
+    const int d = near_distance(word, c);
     const auto longest = static_cast<int>(std::max(word.size(), c.size()));
     if (d < best_d && d < longest) {
       best_d = d;
@@ -164,6 +189,13 @@ std::optional<Field> Reader::required(const Field& map, std::string_view key) {
 
 void Reader::check_keys(const Field& map, Names allowed) { check_keys(map, to_strings(allowed)); }
 
+namespace {
+// The fixed key vocabularies are short: only a file's own names (what != "key") need the cap.
+std::string expected_names(std::string_view word, const std::vector<std::string>& names, std::string_view what) {
+  return what == "key" ? join(names) : closest_names(word, names);
+}
+}  // namespace
+
 void Reader::check_keys(const Field& map, const std::vector<std::string>& names, std::string_view what) {
   if (!map.node.IsMap()) return;
   std::set<std::string> seen;
@@ -181,7 +213,7 @@ void Reader::check_keys(const Field& map, const std::vector<std::string>& names,
       const auto hint = suggest(k, names);
       error(key.Mark(), path,
             "unknown " + std::string(what) + " \"" + k + "\"; " +
-                (hint ? "did you mean `" + *hint + "`?" : "expected one of: " + join(names)));
+                (hint ? "did you mean `" + *hint + "`?" : "expected one of: " + expected_names(k, names, what)));
     }
   }
 }

@@ -98,6 +98,13 @@ std::optional<std::string> suggest(std::string_view word, const std::vector<std:
 // "a, b, c"
 std::string join(const std::vector<std::string>& words, std::string_view sep = ", ");
 
+// At most this many names are listed in a message (a model may have thousands of segments).
+inline constexpr std::size_t kMaxListedNames = 5;
+// The names of a file (segments, joints, surfaces, columns) for "expected one of: ...": all of them
+// up to kMaxListedNames, else the kMaxListedNames closest to `word` (closest first) and
+// "(and N more)". Fixed vocabularies (keys, joint types, units) are listed with join().
+std::string closest_names(std::string_view word, const std::vector<std::string>& names);
+
 // Path helpers: child("a", "b") = "a.b", child("", "b") = "b"; index("a", 3) = "a[3]".
 std::string child_path(const std::string& path, std::string_view key);
 std::string index_path(const std::string& path, std::size_t i);
