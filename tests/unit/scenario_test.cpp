@@ -363,5 +363,51 @@ TEST(ScenarioIssue18, SuggestionsSkipHugeWords) {
   EXPECT_EQ(suggest(std::string(200, 'b'), names), std::nullopt);
 }
 
+std::vector<std::string> paths_of(const std::vector<Diagnostic>& ds) {
+  std::vector<std::string> out;
+  for (const auto& d : ds) out.push_back(d.path);
+  return out;
+}
+
+const char* kSectionsWithOneMistakeEach = R"(
+joint_restraints:
+  - {joint: neck, flexion: {stiffness: -5}}
+belts:
+  - {name: b, points: [{vehicle: [-0.3, 0, -0.5]}, {segment: torso, point: [0.1, 0, 0]}], stiffness: -1}
+planes:
+  - {name: dash, point: [0.7, 0, -0.3], normal: [-1, 0, 0], law: {stiffness: -2e5}}
+injury: {chest: torso, femur: x}
+plots:
+  - {name: p, y: [torso.cg.pos.veh.q]}
+)";
+
+// Item 13: a section whose prerequisites (the segments) failed is still read for its own errors,
+// without follow-on errors about the segments. Fails before issue 18 (commit 63ae30c): only the
+// segment's errors were reported.
+TEST(ScenarioIssue18, SectionsAreReadAfterASegmentFailed) {
+  const auto ds = errors_of(std::string(R"(
+duration: 0.1
+segments:
+  - {name: torso, parent: vehicle, joint: {type: free}, mass: -30, inertia: [1, 1, 1]}
+  - {name: head, parent: torso, joint: {type: ball, name: neck}, mass: 4, inertia: [1, 1, 9]}
+)") + kSectionsWithOneMistakeEach);
+  const std::vector<std::string> expected = {
+      "segments[0].mass", "segments[1].inertia", "joint_restraints[0].flexion.stiffness",
+      "belts[0].stiffness", "planes[0].law.stiffness", "injury.femur", "plots[0].y[0]"};
+  EXPECT_EQ(paths_of(ds), expected) << dump(ds);
+}
+
+// Item 13: when the body list itself is incomplete (an unknown built-in occupant), references to
+// its segments cannot be checked, but every other mistake of the sections is still reported.
+// Fails before issue 18 (commit 63ae30c): only the occupant's error was reported.
+TEST(ScenarioIssue18, SectionsAreReadAfterTheBuiltinOccupantFailed) {
+  if (!model::embedded_occupants().count("ucin-50th-male")) GTEST_SKIP() << "ucin-50th-male not built in";
+  const auto ds = errors_of(std::string("duration: 0.1\noccupant: {builtin: ucin-50th-mal}\n") +
+                            kSectionsWithOneMistakeEach);
+  const std::vector<std::string> expected = {"occupant.builtin", "belts[0].stiffness",
+                                             "planes[0].law.stiffness", "injury.femur"};
+  EXPECT_EQ(paths_of(ds), expected) << dump(ds);
+}
+
 }  // namespace
 }  // namespace occusim::scenario

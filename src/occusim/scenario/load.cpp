@@ -144,36 +144,107 @@ void apply_posture(Reader& r, const Field& posture, std::vector<SegmentSpec>& sp
       if (const auto a = detail::read_angles(r, *f, specs[i].seg.joint)) specs[i].angles_deg = *a;
 }
 
-void read_occupant(Reader& r, const Field& f, std::vector<SegmentSpec>& specs) {
-  if (!r.expect_map(f)) return;
+// False if the built-in occupant could not be read (its segments are missing from `specs`).
+bool read_occupant(Reader& r, const Field& f, std::vector<SegmentSpec>& specs) {
+  if (!r.expect_map(f)) return false;
   r.check_keys(f, {"builtin", "position", "posture", "joint_restraints"});
   const auto builtin = r.required(f, "builtin");
-  if (!builtin || !read_builtin(r, *builtin, specs)) return;
+  if (!builtin || !read_builtin(r, *builtin, specs)) return false;
   const std::size_t n = specs.size();
   const auto root =
       std::find_if(specs.begin(), specs.end(), [](const SegmentSpec& s) { return s.seg.parent < 0; });
   if (root != specs.end()) r.get(f, "position", root->parent_point);  // the root's location in the vehicle
   if (const auto p = r.optional(f, "posture")) apply_posture(r, *p, specs, n);
+  return true;
 }
 
 // ---- the whole file ----------------------------------------------------------------------------
 
-// Bodies: the built-in occupant's segments, then the custom ones; built into `model`.
-void read_bodies(Reader& r, const Field& root, model::Model& model) {
+// What the sections after the bodies (force elements, injury, plots) can be read against.
+enum class Bodies {
+  Built,       // the model, as the file gives it
+  StandIn,     // every segment has its name, joint and place, with placeholders where the file's
+               // values failed (their errors are reported): the sections' own mistakes can be checked
+  Incomplete,  // some segments are missing (an unknown built-in occupant, a segment without a name):
+               // references to segments, joints and channels cannot be checked
+  None         // nothing to read the sections against
+};
+
+// The bodies with mass 1 kg and unit inertia (whether or not theirs failed: they are not used for
+// physics, the file has errors), a free joint off the vehicle made a ball joint, and placeholder
+// names that no reference can match for the unnamed. Empty if even these do not build.
+std::optional<model::Model> stand_in(model::Model m, std::vector<SegmentSpec> specs) {
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    model::Segment& s = specs[i].seg;
+    s.mass = 1.0;
+    s.inertia_G = Mat3::Identity();
+    if (s.joint == model::JointType::Free && s.parent >= 0) s.joint = model::JointType::Ball;
+    if (s.name.empty()) s.name = "#" + std::to_string(i);
+  }
+  m.segments = detail::to_model_segments(specs);
+  try {
+    return model::build(std::move(m));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+// Bodies: the built-in occupant's segments, then the custom ones; built into `model` (a stand-in
+// after errors in them, so that the later sections are still read for their own errors).
+Bodies read_bodies(Reader& r, const Field& root, model::Model& model) {
   std::vector<SegmentSpec> specs;
+  const std::size_t errors = r.error_count();
   const auto occupant = r.optional(root, "occupant");
   const auto segments = r.optional(root, "segments");
-  if (occupant) read_occupant(r, *occupant, specs);
+  const bool builtin_ok = !occupant || read_occupant(r, *occupant, specs);
   if (segments) detail::read_segments(r, *segments, specs);
   if (!occupant && !segments) r.error(root, "no bodies: add `occupant` (a built-in occupant) or `segments`");
-  if (r.error_count() > 0) return;
+  if (!builtin_ok && specs.empty()) specs.emplace_back().seg.joint = model::JointType::Free;  // a model to read against
+  if (specs.empty()) return Bodies::None;
+  if (r.error_count() > errors) {
+    const bool named = std::all_of(specs.begin(), specs.end(), [](const SegmentSpec& s) { return !s.seg.name.empty(); });
+    auto m = stand_in(model, std::move(specs));
+    if (!m) return Bodies::None;
+    model = std::move(*m);
+    return builtin_ok && named ? Bodies::StandIn : Bodies::Incomplete;
+  }
   model.segments = detail::to_model_segments(specs);
   try {
     model = model::build(std::move(model));
   } catch (const std::invalid_argument& e) {
     const Field& at = segments ? *segments : *occupant;
     r.error(at.key_mark, at.path, std::string("invalid model: ") + e.what());
+    return Bodies::None;
   }
+  return Bodies::Built;
+}
+
+// The sections that refer to the bodies: force elements, lab channels, injury, plots.
+void read_sections(Reader& r, const Field& root, Scenario& sc) {
+  detail::read_joint_restraints(r, root, sc.model);
+  detail::read_seat(r, root, sc.model);
+  detail::read_belts(r, root, sc.model, sc.pretensioner_sites);
+  detail::read_planes(r, root, sc.model);
+  detail::read_injury(r, root, sc.model, sc.injury);
+  model::finalize_elements(sc.model);
+  read_lab_channels(r, root, sc.model);
+  detail::read_plots(r, root, sc.model, sc.plots);
+}
+
+// An error about a name the missing bodies might have had (follows from theirs, not a mistake).
+bool is_unresolved_reference(const std::string& message) {
+  for (const char* what : {"unknown segment \"", "unknown joint \"", "unknown channel \""})
+    if (message.starts_with(what)) return true;
+  return false;
+}
+
+// The sections against incomplete bodies: their own errors, without the unresolvable references.
+void read_sections_without_references(Reader& r, const Field& root, Scenario& sc) {
+  std::vector<Diagnostic> found;
+  Reader quiet(r.file(), found);
+  read_sections(quiet, root, sc);
+  for (Diagnostic& d : found)
+    if (!is_unresolved_reference(d.message)) r.error(d, d.message);
 }
 
 Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir) {
@@ -193,16 +264,14 @@ Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir
   read_integrator(r, root, sc.integrator, sc.output.rate);
   read_settle(r, root, sc.settle);
   read_vehicle(r, root, base_dir, sc.model.vehicle);
-  read_bodies(r, root, sc.model);
-  if (r.error_count() > 0) return sc;  // the force elements need the segments
-  detail::read_joint_restraints(r, root, sc.model);
-  detail::read_seat(r, root, sc.model);
-  detail::read_belts(r, root, sc.model, sc.pretensioner_sites);
-  detail::read_planes(r, root, sc.model);
-  detail::read_injury(r, root, sc.model, sc.injury);
-  model::finalize_elements(sc.model);
-  read_lab_channels(r, root, sc.model);
-  detail::read_plots(r, root, sc.model, sc.plots);
+  // Every section is read whatever failed before it (a misspelt `titel:` used to hide every
+  // error of the force elements, injury and plots); only the bodies are a prerequisite.
+  switch (read_bodies(r, root, sc.model)) {
+    case Bodies::Built:
+    case Bodies::StandIn: read_sections(r, root, sc); break;
+    case Bodies::Incomplete: read_sections_without_references(r, root, sc); break;
+    case Bodies::None: break;
+  }
   return sc;
 }
 
