@@ -296,5 +296,118 @@ TEST(ScenarioErrors, SuggestionsUseDamerauLevenshteinDistance) {
   EXPECT_EQ(suggest("velocity", keys), std::nullopt);
 }
 
+// ---- issue 18: robustness of the loader -----------------------------------------------------------
+
+// Item 14: normalising [1e308, 1e308, 0] overflowed (norm = inf, so the axis became zero and the
+// model failed at `segments`, not at the axis). With a scaled norm it is the direction (1, 1, 0).
+// Fails before issue 18 (commit 63ae30c).
+TEST(ScenarioIssue18, HugeDirectionComponentsAreNormalisedWithoutOverflow) {
+  const Scenario sc = load_string(R"(
+duration: 0.1
+segments:
+  - {name: a, parent: vehicle, joint: {type: free}, mass: 1, inertia: [1, 1, 1],
+     shape: {type: ellipsoid, semi_axes: [0.1, 0.1, 0.1]}}
+  - {name: b, parent: a, joint: {type: revolute, axis: [1e308, 1e308, 0]}, mass: 1, inertia: [1, 1, 1]}
+planes:
+  - {name: floor, point: [0, 0, 0.5], normal: [0, -1e308, -1e308], law: {stiffness: 1e5}}
+)", "axis.yaml");
+  const double h = std::sqrt(0.5);
+  expect_vec(sc.model.segments[1].axis1, {h, h, 0});
+  ASSERT_EQ(sc.model.planes.size(), 1u);
+  expect_vec(sc.model.planes[0].normal_V, {0, -h, -h});
+}
+
+// n boxes named s0 .. s(n-1) on the vehicle, each `extra` appended to the item's map.
+std::string boxes(int n, const std::string& extra = "") {
+  std::string s = "segments:\n";
+  for (int i = 0; i < n; ++i)
+    s += "  - {name: s" + std::to_string(i) + ", parent: vehicle, joint: {type: free}, mass: 1, inertia: [1, 1, 1]" +
+         extra + "}\n";
+  return s;
+}
+
+// Item 10: a list of names in a message ("expected one of: ...") shows at most the 5 closest and
+// says how many more there are. Fails before issue 18 (commit 63ae30c): all 40 were listed.
+TEST(ScenarioIssue18, NameListsInMessagesShowAtMostFiveNames) {
+  const auto ds = errors_of("duration: 0.1\n" + boxes(40) + "injury: {head: s3x}\noutput: {lab_channels: [q]}\n");
+  ASSERT_EQ(ds.size(), 2u) << dump(ds);
+  for (const Diagnostic& d : ds) {
+    SCOPED_TRACE(d.str());
+    const std::string list = d.message.substr(d.message.find("expected one of: "));
+    EXPECT_EQ(std::count(list.begin(), list.end(), ','), 4) << list;
+    EXPECT_NE(list.find("(and 35 more)"), std::string::npos);
+  }
+  EXPECT_NE(ds[0].message.find("did you mean \"s3\"?"), std::string::npos);
+  EXPECT_NE(ds[0].message.find("expected one of: s3, "), std::string::npos);  // the closest first
+}
+
+// Item 10: the diagnostics are capped; the last one says how many were left out. Fails before
+// issue 18 (commit 63ae30c): 120 diagnostics.
+TEST(ScenarioIssue18, DiagnosticsAreCappedWithAndNMore) {
+  const auto ds = errors_of("duration: 0.1\n" + boxes(120, ", colour: red"));
+  ASSERT_EQ(ds.size(), kMaxDiagnostics + 1) << dump(ds);
+  EXPECT_EQ(ds[0].line, 3);
+  EXPECT_EQ(ds[kMaxDiagnostics - 1].path, "segments[" + std::to_string(kMaxDiagnostics - 1) + "].colour");
+  EXPECT_EQ(ds.back().str(), "inline.yaml: and " + std::to_string(120 - kMaxDiagnostics) +
+                                 " more errors (only the first " + std::to_string(kMaxDiagnostics) + " are shown)");
+}
+
+// Item 10: a suggestion is looked for only among names within 2 characters of the word's length
+// (farther ones are more than 2 edits away), and not at all for a word longer than 200 characters:
+// the edit distance costs the product of the lengths (a 1 MB key against a 1 MB name: 10^12).
+// Fails before issue 18 (commit 63ae30c): the long word got a suggestion.
+TEST(ScenarioIssue18, SuggestionsSkipHugeWords) {
+  const std::vector<std::string> names = {"pelvis", std::string(5000, 'a'), std::string(201, 'b')};
+  EXPECT_EQ(suggest("pelvs", names), "pelvis");
+  EXPECT_EQ(suggest(std::string(5001, 'a'), names), std::nullopt);
+  EXPECT_EQ(suggest(std::string(200, 'b'), names), std::nullopt);
+}
+
+std::vector<std::string> paths_of(const std::vector<Diagnostic>& ds) {
+  std::vector<std::string> out;
+  for (const auto& d : ds) out.push_back(d.path);
+  return out;
+}
+
+const char* kSectionsWithOneMistakeEach = R"(
+joint_restraints:
+  - {joint: neck, flexion: {stiffness: -5}}
+belts:
+  - {name: b, points: [{vehicle: [-0.3, 0, -0.5]}, {segment: torso, point: [0.1, 0, 0]}], stiffness: -1}
+planes:
+  - {name: dash, point: [0.7, 0, -0.3], normal: [-1, 0, 0], law: {stiffness: -2e5}}
+injury: {chest: torso, femur: x}
+plots:
+  - {name: p, y: [torso.cg.pos.veh.q]}
+)";
+
+// Item 13: a section whose prerequisites (the segments) failed is still read for its own errors,
+// without follow-on errors about the segments. Fails before issue 18 (commit 63ae30c): only the
+// segment's errors were reported.
+TEST(ScenarioIssue18, SectionsAreReadAfterASegmentFailed) {
+  const auto ds = errors_of(std::string(R"(
+duration: 0.1
+segments:
+  - {name: torso, parent: vehicle, joint: {type: free}, mass: -30, inertia: [1, 1, 1]}
+  - {name: head, parent: torso, joint: {type: ball, name: neck}, mass: 4, inertia: [1, 1, 9]}
+)") + kSectionsWithOneMistakeEach);
+  const std::vector<std::string> expected = {
+      "segments[0].mass", "segments[1].inertia", "joint_restraints[0].flexion.stiffness",
+      "belts[0].stiffness", "planes[0].law.stiffness", "injury.femur", "plots[0].y[0]"};
+  EXPECT_EQ(paths_of(ds), expected) << dump(ds);
+}
+
+// Item 13: when the body list itself is incomplete (an unknown built-in occupant), references to
+// its segments cannot be checked, but every other mistake of the sections is still reported.
+// Fails before issue 18 (commit 63ae30c): only the occupant's error was reported.
+TEST(ScenarioIssue18, SectionsAreReadAfterTheBuiltinOccupantFailed) {
+  if (!model::embedded_occupants().count("ucin-50th-male")) GTEST_SKIP() << "ucin-50th-male not built in";
+  const auto ds = errors_of(std::string("duration: 0.1\noccupant: {builtin: ucin-50th-mal}\n") +
+                            kSectionsWithOneMistakeEach);
+  const std::vector<std::string> expected = {"occupant.builtin", "belts[0].stiffness",
+                                             "planes[0].law.stiffness", "injury.femur"};
+  EXPECT_EQ(paths_of(ds), expected) << dump(ds);
+}
+
 }  // namespace
 }  // namespace occusim::scenario

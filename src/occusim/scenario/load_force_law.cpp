@@ -65,11 +65,17 @@ bool read_friction(Reader& r, const Field& f, model::Friction& out) {
   return r.error_count() == errors;
 }
 
+bool is_channel_name(const std::string& s) { return is_valid_name(s); }  // scenario/names.hpp: the one rule
+
+std::string channel_name_error(const std::string& s) {
+  return "\"" + s + "\" is not a valid name: " + std::string(kValidNameRule) + " (it becomes part of channel names)";
+}
+
 std::optional<std::string> read_channel_name(Reader& r, const Field& f) {
   const auto s = r.string(f);
   if (!s) return std::nullopt;
-  if (is_valid_name(*s)) return s;
-  r.error(f, "\"" + *s + "\" is not a valid name: " + std::string(kValidNameRule) + " (it becomes part of channel names)");
+  if (is_channel_name(*s)) return s;
+  r.error(f, channel_name_error(*s));
   return std::nullopt;
 }
 
@@ -82,8 +88,7 @@ std::optional<int> read_segment_ref(Reader& r, const Field& f, const model::Mode
   for (const auto& s : m.segments) names.push_back(s.name);
   std::string msg = "unknown segment \"" + *name + "\"";
   if (const auto near = suggest(*name, names)) msg += "; did you mean \"" + *near + "\"?";
-  msg += " expected one of:";
-  for (std::size_t i = 0; i < names.size(); ++i) msg += (i ? ", " : " ") + names[i];
+  msg += " expected one of: " + closest_names(*name, names);
   r.error(f, msg);
   return std::nullopt;
 }

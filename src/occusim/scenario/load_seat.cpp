@@ -36,7 +36,7 @@ constexpr double kAxisToleranceDeg = 0.1;
 std::optional<Vec3> read_direction(Reader& r, const Field& f, const std::string& what) {
   const auto v = r.vec3(f);
   if (!v) return std::nullopt;
-  if (v->norm() > 1e-12) return v->normalized();
+  if (v->stableNorm() > 1e-12) return v->stableNormalized();  // scaled: [1e308, 1e308, 0] overflows norm()
   r.error(f, what + " is zero; give a direction (any length, normalized on input)");
   return std::nullopt;
 }
@@ -95,7 +95,7 @@ std::optional<int> read_surface_ref(Reader& r, const Field& f, const std::vector
   }
   const auto hint = suggest(*name, names);
   r.error(f, "unknown seat surface \"" + *name + "\"; " + (hint ? "did you mean \"" + *hint + "\"? " : "") +
-                 (names.empty() ? "no valid surface is defined" : "expected one of: " + join(names)));
+                 (names.empty() ? "no valid surface is defined" : "expected one of: " + closest_names(*name, names)));
   return std::nullopt;
 }
 

@@ -126,12 +126,4 @@ std::vector<Diagnostic> work_limit_errors(const Scenario& sc, const WorkEstimate
   return out;
 }
 
-std::optional<std::string> resample_problem(double span, double step) {
-  if (!(step > 0.0)) return std::nullopt;  // 0: the channel's own mean spacing
-  const double points = std::floor(span / step + 1e-9) + 2.0;
-  if (points <= kMaxResampledPoints) return std::nullopt;
-  return "resampling " + num(span) + " s at " + num(step) + " s makes " + num(points) +
-         " points, more than the limit of " + num(kMaxResampledPoints) + ": give a larger step";
-}
-
 }  // namespace occusim::scenario

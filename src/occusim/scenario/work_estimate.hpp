@@ -11,9 +11,9 @@
 //   kMaxDenseBytes     2 GB of dense matrices: Kane's formulation keeps a_pq, its factor and its
 //                      LLT, 3 nv^2 doubles (10,000 segments: 20 GB); the articulated-body path
 //                      (the default) keeps none (model/data.hpp).
-//   kMaxResampledPoints 1e6 points per resampled pulse channel (`resample:`), 16 MB: checked
-//                      while loading, before the grid is made (`resample: 1e-12` made 2e11 and
-//                      took all memory); each point is also a breakpoint the integrators step to.
+//   model::kMaxResampledPoints 1e6 points per resampled pulse channel (`resample:`), 16 MB:
+//                      checked while loading, before the grid is made (load_pulse.cpp; `resample:
+//                      1e-12` made 2e11 and took all memory); each point is also a breakpoint.
 // The step count is exact for RK4 (duration / step plus the pulse breakpoints) and a lower bound
 // for Dopri5 (at max_step; its steps are often smaller).
 #pragma once
@@ -29,7 +29,6 @@ namespace occusim::scenario {
 constexpr double kMaxSteps = 1e9;
 constexpr double kMaxOutputValues = 1e8;
 constexpr double kMaxDenseBytes = 2e9;
-constexpr double kMaxResampledPoints = 1e6;
 constexpr double kCsvBytesPerValue = 20.0;  // shortest round-trip doubles and a comma, on average
 
 // Counts are doubles: a mistaken scenario's counts overflow any integer (1e9 s at 1e9 Hz).
@@ -51,9 +50,5 @@ WorkEstimate estimate_work(const Scenario& sc, std::size_t columns);
 // others); the key's line and column are looked up in sc.file (0 when it cannot be read, e.g. a
 // scenario loaded from a string, or when the key is absent and its default applies).
 std::vector<Diagnostic> work_limit_errors(const Scenario& sc, const WorkEstimate& w);
-
-// Why resampling a pulse channel spanning `span` seconds at `step` would make too many points
-// (more than kMaxResampledPoints), or nullopt. For the loader, before it makes the grid.
-std::optional<std::string> resample_problem(double span, double step);
 
 }  // namespace occusim::scenario
