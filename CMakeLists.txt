@@ -27,7 +27,7 @@ if(OCCUSIM_UNITY)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
-# AddressSanitizer + UndefinedBehaviorSanitizer for every target (CMakePresets.json `asan-ubsan`,
+# AddressSanitizer + UndefinedBehaviorSanitizer (with float-cast-overflow) for every target (CMakePresets.json `asan-ubsan`,
 # `make test-sanitize`). Any undefined behaviour aborts the test that triggers it.
 option(OCCUSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # libFuzzer target over the scenario loader (clang only; CMakePresets.json `fuzz`, `make fuzz`).
@@ -40,8 +40,11 @@ if(OCCUSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(OCCUSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not part of GCC's `undefined`: a double beyond an integer's range cast to
+  # it (a count from a user's number) is undefined behaviour the build must stop on (issue 18, item 8).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

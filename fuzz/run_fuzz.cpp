@@ -38,7 +38,7 @@ void run_in_memory(const occusim::scenario::Scenario& sc) {
   os::output::InjuryRecorder injury(channels, os::output::injury_channel_map(sc.model, sc.injury));
   const os::model::Model& fitted = settled.model;
   (void)os::sim::run(fitted, settled.state, opt, [&](const os::model::State& s, const os::model::Data& d) {
-    os::output::sample(fitted, s, d, row);
+    os::output::sample_finite(fitted, s, d, channels, row);
     injury.record(row);
   });
   (void)injury.evaluate(sc.output.rate);

@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "occusim/compare/curve.hpp"
 #include "occusim/compare/iso18571.hpp"
+#include "occusim/output/summary.hpp"
 
 namespace occusim::cli {
 
@@ -124,10 +125,10 @@ int compare_curves(const CompareArgs& a) {
               r.corridor, r.phase, r.shift / a.rate, r.magnitude, r.slope);
   std::printf("  overall   %.3f  %s\n", r.overall, r.grade.c_str());
   if (!a.json.empty()) {
-    std::ofstream out(a.json);
-    out << to_json(a, r, t0, t1).dump(2) << "\n";
-    if (!out) {
-      std::cerr << "occusim compare: cannot write " << a.json << "\n";
+    try {  // a new file renamed into place (io::AtomicFile), never written through a symlink
+      output::write_json_file(a.json, to_json(a, r, t0, t1));
+    } catch (const std::exception& e) {
+      std::cerr << "occusim compare: " << e.what() << "\n";
       return kExitUsage;
     }
   }

@@ -13,6 +13,7 @@
 #include "stop_signal.hpp"
 #include "occusim/forces/belt.hpp"
 #include "occusim/io/files.hpp"
+#include "occusim/io/text.hpp"
 #include "occusim/output/channels.hpp"
 #include "occusim/output/csv_writer.hpp"
 #include "occusim/output/plots_json.hpp"
@@ -160,7 +161,7 @@ int run(const RunArgs& a) {
   sim::Result r = sim::run(
       fitted, settled.state, opt,
       [&](const model::State& s, const model::Data& d) {
-        output::sample(fitted, s, d, row);
+        output::sample_finite(fitted, s, d, channels, row);  // throws before a non-finite row is written
         csv.write_row(row);
         injury_rec.record(row);
       },
@@ -181,7 +182,7 @@ int run(const RunArgs& a) {
     return incomplete_exit_code(r);
   }
   if (!a.quiet)
-    std::cout << "occusim: " << (m.title.empty() ? a.file : m.title) << ": " << csv.rows() << " rows x "
+    std::cout << "occusim: " << io::printable(m.title.empty() ? a.file : m.title) << ": " << csv.rows() << " rows x "
               << channels.size() << " channels, " << r.steps << " steps in " << wall << " s\n"
               << output::injury_table(criteria)  // injury criteria (docs/injury.md)
               << "results in " << a.outdir << "/: channels.csv, summary.json, plots.json, model.json, report.html\n";

@@ -24,7 +24,7 @@ TEST(Data, TenThousandSegmentsOnTheArticulatedBodyPathAllocateNoDenseMatrix) {
   EXPECT_TRUE(d.udot.allFinite());
   EXPECT_EQ(d.mass_matrix.size(), 0);
   EXPECT_EQ(d.factor.size(), 0);
-  EXPECT_EQ(d.llt.matrixLLT().size(), 0);
+  EXPECT_FALSE(d.llt.has_value());
   std::size_t partial_columns = 0;
   for (const auto& sd : d.seg)
     partial_columns += static_cast<std::size_t>(sd.w_partial.cols() + sd.v_partial.cols() + sd.w_partial_dot.cols() +

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "occusim/dynamics/kinematics.hpp"
+#include "occusim/output/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/system.hpp"
@@ -76,6 +77,34 @@ TEST(EnergyGuard, NotANumberIsLeftToTheNonFiniteCheck) {
   Fixture f;
   f.d.seg[0].v_IG = Vec3(std::nan(""), 0, 0);
   EXPECT_TRUE(f.guard.check(f.sc.model, f.d, 0.01, f.r));
+}
+
+}  // namespace
+}  // namespace occusim
+
+namespace occusim {
+namespace {
+
+// Issue 18, item 5 (review): the row itself is checked. output::sample_finite throws naming the
+// first channel that is not finite, and a run whose observer throws it stops there, NonFinite,
+// with that channel and the time, keeping only the samples before it.
+TEST(FiniteOutput, ObserverThatFindsANonFiniteRowStopsTheRunNamingTheChannel) {
+  const auto sc = falling_box(0.05);
+  const auto channels = output::channel_list(sc.model);
+  std::vector<double> row(channels.size());
+  int kept = 0;
+  const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+    model::Data broken = d;
+    if (s.t >= 0.01995) broken.seg[0].a_IO.x() = std::numeric_limits<double>::infinity();  // from 20 ms on
+    output::sample_finite(sc.model, s, broken, channels, row);
+    ++kept;
+  });
+  EXPECT_EQ(r.outcome, sim::Outcome::NonFinite);
+  EXPECT_NEAR(r.t_end, 0.02, 1e-12);
+  EXPECT_NE(r.message.find("t = 0.02 s: output channel "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(".acc."), std::string::npos) << r.message;  // the joint origin's acceleration
+  EXPECT_NE(r.message.find("is not finite"), std::string::npos) << r.message;
+  EXPECT_EQ(kept, 200);  // 0..19.9 ms at the default 10 kHz
 }
 
 }  // namespace

@@ -41,6 +41,17 @@ TEST(Hic, RectangleGivesDurationTimesAmplitudeToThe2Point5) {
   EXPECT_NEAR(hic({b, 0.0, kDt}, 0.036).value, 0.020 * std::pow(60.0, 2.5), 1e-6);
 }
 
+// Issue 18, item 8: a window of 1e300 s (or a tiny dt) was cast from double to size_t, undefined
+// behaviour (-fsanitize=float-cast-overflow in the sanitizer build stops on it; fails before issue 18,
+// commit 63ae30c, there): a window longer than the record is the whole record; NaN is no window.
+TEST(Hic, WindowBeyondTheRecordIsTheWholeRecord) {
+  const auto b = samples(
+      0.05, [](double t, double) { return t >= 0.01 - 1e-9 && t <= 0.03 + 1e-9 ? 60.0 : 0.0; }, 0);
+  EXPECT_NEAR(hic({b, 0.0, kDt}, 1e300).value, 0.020 * std::pow(60.0, 2.5), 1e-6);
+  EXPECT_NEAR(hic({b, 0.0, kDt}, 0.05).value, hic({b, 0.0, kDt}, 1e300).value, 1e-12);
+  EXPECT_EQ(hic({b, 0.0, kDt}, std::nan("")).value, 0.0);
+}
+
 TEST(Hic, HalfSineOptimumIsOnTheAnalyticWindow) {
   // a = A sin(pi t / D): a centred window of width x D has HIC(x) = x^-1.5 (2/pi)^2.5 sin(pi x/2)^2.5 A^2.5 D.
   const auto shape = [](double x) {

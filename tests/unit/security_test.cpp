@@ -19,6 +19,7 @@
 #include "../support/cli.hpp"
 #include "../support/temp_dir.hpp"
 #include "occusim/io/files.hpp"
+#include "occusim/io/text.hpp"
 #include "occusim/output/gnuplot_script.hpp"
 
 namespace fs = std::filesystem;
@@ -86,6 +87,14 @@ TEST(Security, GnuplotQuoteIsSingleQuotedData) {
   EXPECT_EQ(output::gnuplot_quote("a'b"), "'a''b'");
   EXPECT_EQ(output::gnuplot_quote("`ls` @x \\n"), "'`ls` @x \\n'");
   EXPECT_EQ(output::gnuplot_quote("l1\nl2\r\x1b[31m"), "'l1\\nl2\\r\\x1B[31m'");
+}
+
+TEST(Security, PrintableEscapesC0C1AndInvalidUtf8AndKeepsText) {
+  EXPECT_EQ(io::printable("a\x1b[2Jb\x7f"), "a\\x1B[2Jb\\x7F");
+  EXPECT_EQ(io::printable("\xc2\x9b" "31m"), "\\u009B31m");          // U+009B, CSI
+  EXPECT_EQ(io::printable("\x9b" "31m \xff"), "\\x9B31m \\xFF");     // not UTF-8
+  EXPECT_EQ(io::printable("Kraft \xc3\xa9 \xe2\x82\xac"), "Kraft \xc3\xa9 \xe2\x82\xac");  // é and € kept
+  EXPECT_EQ(io::printable("\xed\xa0\x80"), "\\xED\\xA0\\x80");    // a UTF-16 surrogate is not UTF-8
 }
 
 TEST(Security, PlotNameFromPlotsJsonMustBeAValidName) {

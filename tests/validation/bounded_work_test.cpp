@@ -221,6 +221,33 @@ TEST(BoundedWork, NonFiniteOutputStopsTheRunNamingTheChannel) {
   while (std::getline(csv, line)) {
     if (line.rfind('#', 0) == 0) continue;
     EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+  }
+}
+
+// A free ball spinning at 1e160 rad/s about its x axis, its joint origin 5 cm off its centre: w and
+// the loads are finite (isotropic inertia: no gyroscopic torque), but the centripetal acceleration
+// w^2 r is 5e318, beyond double. The run stops naming the channel, and writes no inf (fails before
+// issue 18, commit 63ae30c: the rows held inf and the run completed).
+TEST(BoundedWork, ChannelOverflowingFromFiniteStateStopsTheRun) {
+  const fs::path dir = test::fresh_temp_dir();
+  std::ofstream(dir / "spin.yaml") << "duration: 0.01\ngravity: off\noutput: {rate: 1000}\n"
+                                      "integrator: {method: rk4, step: 1.0e-4}\n"
+                                      "segments:\n  - name: ball\n    parent: vehicle\n"
+                                      "    joint: {type: free, name: spin, child_point: [0, 0.05, 0]}\n"
+                                      "    mass: 1\n    inertia: [0.001, 0.001, 0.001]\n"
+                                      "    initial: {angular_velocity: [1.0e160, 0, 0]}\n";
+  const Cmd c = run_cli("run -q " + (dir / "spin.yaml").string() + " -o " + (dir / "out").string() + " --force");
+  EXPECT_EQ(c.exit_code, 3) << c.output;
+  EXPECT_TRUE(has(c, ".acc")) << c.output;
+  EXPECT_TRUE(has(c, "is not finite")) << c.output;
+  std::ifstream csv(dir / "out" / "channels.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    if (line.rfind('#', 0) == 0) continue;
+    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
   }
 }
 

@@ -71,7 +71,11 @@ std::vector<double> resample_uniform(const Curve& c, double t0, double t1, doubl
     throw std::invalid_argument("resample: the interval [" + std::to_string(t0) + ", " + std::to_string(t1) +
                                 "] s is not inside the curve's [" + std::to_string(c.t.front()) + ", " +
                                 std::to_string(c.t.back()) + "] s");
-  const auto n = static_cast<std::size_t>(uniform_count(t0, t1, dt));
+  const double count = uniform_count(t0, t1, dt);
+  if (!(count <= 1e9))  // before the cast (issue 18, item 8); a rating takes far fewer (kMaxRatingSamples)
+    throw std::invalid_argument("resample: [" + std::to_string(t0) + ", " + std::to_string(t1) + "] s at " +
+                                std::to_string(dt) + " s would be more than 1e9 samples");
+  const auto n = static_cast<std::size_t>(count);
   std::vector<double> out(n);
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {

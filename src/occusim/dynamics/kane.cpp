@@ -89,10 +89,12 @@ bool solve_accelerations(const Model& m, Data& d) {
 }
 
 bool solve_accelerations_dense(Data& d) {
-  d.llt.compute(d.mass_matrix);
-  if (d.llt.info() != Eigen::Success) return false;
+  if (!d.llt) d.llt.emplace(d.nv);  // allocate_kane sizes it with a_pq; this for a Data used otherwise
+  Eigen::LLT<MatX>& llt = *d.llt;
+  llt.compute(d.mass_matrix);
+  if (llt.info() != Eigen::Success) return false;
   d.udot = d.forcing;
-  d.llt.solveInPlace(d.udot);
+  llt.solveInPlace(d.udot);
   return true;
 }
 

@@ -94,6 +94,7 @@ void calc_qdot(const Model& m, const State& s, Data& d) {
 }
 
 void calc_accelerations(const Model& m, Data& d) {
+  model::allocate_kane(m, d);  // it reads the partial velocities (a no-op after kane() has run)
   for (std::size_t k = 0; k < m.segments.size(); ++k) {
     const Segment& seg = m.segments[k];
     SegmentData& sd = d.seg[k];

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "occusim/math/counts.hpp"
+
 namespace occusim::injury {
 
 namespace {
@@ -55,7 +57,7 @@ std::vector<double> cfc_filter(std::span<const double> x, double cfc, double sam
   const CfcCoefficients c = cfc_coefficients(cfc, sample_rate);
   const std::size_t n = x.size();
   if (n < 2) return {x.begin(), x.end()};
-  const std::size_t want = static_cast<std::size_t>(std::ceil(10.0 * sample_rate / (2.0775 * cfc)));
+  const std::size_t want = math::clamped_count(std::ceil(10.0 * sample_rate / (2.0775 * cfc)), n);
   const std::size_t pad = std::min(n - 1, want);
   std::vector<double> y(n + 2 * pad);
   for (std::size_t i = 0; i < pad; ++i) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "occusim/math/counts.hpp"
+
 namespace occusim::injury {
 
 HicResult hic(const Sampled& a, double max_window) {
@@ -11,7 +13,7 @@ HicResult hic(const Sampled& a, double max_window) {
   if (n < 2 || !(a.dt > 0.0)) return best;
   std::vector<double> P(n, 0.0);  // P[i] = integral of a from t0 to t_i (trapezoidal)
   for (std::size_t i = 1; i < n; ++i) P[i] = P[i - 1] + 0.5 * (a.x[i - 1] + a.x[i]) * a.dt;
-  const std::size_t w = static_cast<std::size_t>(std::floor(max_window / a.dt + 1e-9));
+  const std::size_t w = math::clamped_count(std::floor(max_window / a.dt + 1e-9), n);  // n: the whole record
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const std::size_t jmax = std::min(n - 1, i + w);
     for (std::size_t j = i + 1; j <= jmax; ++j) {

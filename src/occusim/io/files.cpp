@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -60,15 +61,17 @@ void AtomicFile::discard() {
 
 void AtomicFile::commit() {
   if (!file_) throw std::runtime_error("cannot write " + final_path_ + ": already closed");
+  // The first error wins; a write that failed earlier (ENOSPC while a row was buffered) leaves
+  // ferror set but maybe no errno now: then EIO, never "Success".
+  int err = 0;
   errno = 0;
-  bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  ok = ok && ::fchmod(::fileno(file_), 0666 & ~current_umask()) == 0;
-  const int err = errno;
-  ok = (std::fclose(file_) == 0) && ok;
+  if (std::fflush(file_) != 0 || std::ferror(file_)) err = errno ? errno : EIO;
+  if (!err && ::fchmod(::fileno(file_), 0666 & ~current_umask()) != 0) err = errno;
+  if (std::fclose(file_) != 0 && !err) err = errno ? errno : EIO;
   file_ = nullptr;
-  if (!ok) {
+  if (err) {
     ::unlink(temp_path_.c_str());
-    errno = err ? err : errno;
+    errno = err;
     throw std::runtime_error(errno_message("cannot write " + final_path_));
   }
   // rename() replaces the directory entry itself: a symlink at the final path is replaced, not followed.
@@ -85,67 +88,90 @@ void write_file_atomically(const std::string& path, std::string_view text) {
   f.commit();
 }
 
-void require_regular_file(const std::string& path, std::uintmax_t max_bytes) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw std::runtime_error(errno_message(path));
-  if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory, expected a file");
-  if (!S_ISREG(st.st_mode))
-    throw std::runtime_error(path + ": not a regular file (a device, FIFO or socket is never read)");
-  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
-    throw std::runtime_error(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
-                             std::to_string(max_bytes) + " bytes occusim reads from such a file");
-}
-
 std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes) {
-  require_regular_file(path, max_bytes);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error(errno_message("cannot read " + path));
+  // O_NONBLOCK: opening a FIFO (swapped in after any earlier check) returns at once instead of
+  // waiting for a writer; the type and size are then checked on the open file itself (fstat).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw FileError(path, std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw FileError(path, std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw FileError(path, "is a directory, expected a file");
+  if (!S_ISREG(st.st_mode))
+    throw FileError(path, "not a regular file (a device, FIFO or socket is never read)");
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
+    throw FileError(path, std::to_string(st.st_size) + " bytes, more than the " + std::to_string(max_bytes) +
+                                  " bytes occusim reads from such a file");
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size));
   char buf[1 << 16];
   for (;;) {
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string msg = errno_message("cannot read " + path);
-      ::close(fd);
-      throw std::runtime_error(msg);
-    }
+    if (n < 0) throw FileError(path, std::strerror(errno));
     if (n == 0) break;
     text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > max_bytes) {  // the file grew after stat
-      ::close(fd);
-      throw std::runtime_error(path + ": more than the " + std::to_string(max_bytes) + " bytes occusim reads");
-    }
+    if (text.size() > max_bytes)  // the file grew after fstat
+      throw FileError(path, "more than the " + std::to_string(max_bytes) + " bytes occusim reads");
   }
-  ::close(fd);
   return text;
 }
 
+namespace {
+
+// The pid a holder wrote into the lock file, 0 when unreadable.
+long holder_pid(int fd) {
+  char buf[32] = {};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  return n > 0 ? std::strtol(buf, nullptr, 10) : 0;
+}
+
+// Whether fd is still the file at path (not unlinked or replaced by a holder that let go).
+bool still_linked(int fd, const std::string& path) {
+  struct stat open_st {}, path_st {};
+  return ::fstat(fd, &open_st) == 0 && ::lstat(path.c_str(), &path_st) == 0 && open_st.st_nlink > 0 &&
+         open_st.st_dev == path_st.st_dev && open_st.st_ino == path_st.st_ino;
+}
+
+}  // namespace
+
+// An open-file-description lock (F_OFD_SETLK): it belongs to this open file, so no other fd of the
+// process on the same file can release it, and a second lock in the same process conflicts too.
+// A lock won on a file its previous holder has just unlinked is retried on the new file.
 DirectoryLock::DirectoryLock(const std::string& dir) : path_((fs::path(dir) / ".occusim.lock").string()) {
-  const std::string& path = path_;
-  // O_NOFOLLOW: a symlink planted as the lock file is refused, never followed.
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error(errno_message("cannot lock the output directory " + dir + " (" + path + ")"));
-  struct flock lk {};
-  lk.l_type = F_WRLCK;
-  lk.l_whence = SEEK_SET;
-  if (::fcntl(fd_, F_SETLK, &lk) == 0) return;
-  const int err = errno;
-  long holder = 0;
-  struct flock probe {};
-  probe.l_type = F_WRLCK;
-  probe.l_whence = SEEK_SET;
-  if (::fcntl(fd_, F_GETLK, &probe) == 0 && probe.l_type != F_UNLCK) holder = probe.l_pid;
-  ::close(fd_);
-  fd_ = -1;
-  if (err != EACCES && err != EAGAIN) {
-    errno = err;
-    throw std::runtime_error(errno_message("cannot lock the output directory " + dir));
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    // O_NOFOLLOW: a symlink planted as the lock file is refused, never followed.
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(errno_message("cannot lock the output directory " + dir + " (" + path_ + ")"));
+    struct flock lk {};
+    lk.l_type = F_WRLCK;
+    lk.l_whence = SEEK_SET;
+    if (::fcntl(fd_, F_OFD_SETLK, &lk) != 0) {
+      const int err = errno;
+      const long holder = holder_pid(fd_);
+      ::close(fd_);
+      fd_ = -1;
+      errno = err;
+      if (err != EACCES && err != EAGAIN) throw std::runtime_error(errno_message("cannot lock the output directory " + dir));
+      throw DirectoryBusy(dir + " is in use by another occusim run" +
+                              (holder > 0 ? " (pid " + std::to_string(holder) + ")" : std::string()) +
+                              ": wait for it to end, or write to another directory",
+                          holder);
+    }
+    if (still_linked(fd_, path_)) {
+      const std::string pid = std::to_string(::getpid()) + "\n";
+      const bool written = ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) > 0;
+      (void)written;  // the pid is for messages only
+      return;
+    }
+    ::close(fd_);
+    fd_ = -1;
   }
-  throw DirectoryBusy(dir + " is in use by another occusim run" +
-                          (holder > 0 ? " (pid " + std::to_string(holder) + ")" : std::string()) +
-                          ": wait for it to end, or write to another directory",
-                      holder);
+  throw std::runtime_error("cannot lock the output directory " + dir + ": its lock file keeps changing");
 }
 
 DirectoryLock::~DirectoryLock() {

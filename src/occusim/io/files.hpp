@@ -39,11 +39,16 @@ class AtomicFile {
 // The whole of TEXT to PATH through an AtomicFile.
 void write_file_atomically(const std::string& path, std::string_view text);
 
-// Throws unless PATH names a regular file (after symlinks) of at most max_bytes: a device, a FIFO,
-// a directory or an absurdly large input is refused before anything reads it.
-void require_regular_file(const std::string& path, std::uintmax_t max_bytes);
+// An input that cannot be read: what() is "PATH: REASON"; `reason` alone for messages that name the
+// file their own way.
+struct FileError : std::runtime_error {
+  FileError(const std::string& path, std::string why) : std::runtime_error(path + ": " + why), reason(std::move(why)) {}
+  std::string reason;
+};
 
-// The whole file, after require_regular_file.
+// The whole file; throws FileError unless PATH names a regular file (after symlinks) of at most max_bytes: a
+// device, a FIFO, a directory or an absurdly large input is refused before anything is read (the
+// checks are made on the opened file, so nothing swapped in between can slip through).
 std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes);
 
 // Inputs read whole into memory (scenarios, run directories' JSON and CSV) are refused above these.
@@ -56,9 +61,10 @@ struct DirectoryBusy : std::runtime_error {
   long pid;  // the holder's process id (0 when the system could not tell)
 };
 
-// An exclusive advisory lock (fcntl F_SETLK) on DIR/.occusim.lock, held while this object lives, so
-// that two runs into one output directory cannot interleave their files. The lock file stays (it
-// holds no data); the lock itself goes with the process, however it ends.
+// An exclusive advisory lock (fcntl F_OFD_SETLK) on DIR/.occusim.lock, held while this object lives,
+// so that two runs into one output directory cannot interleave their files. The lock file stays
+// (it holds the holder's pid, for the message of a refused run); the lock itself goes with the
+// process, however it ends.
 class DirectoryLock {
  public:
   explicit DirectoryLock(const std::string& dir);  // throws DirectoryBusy, or runtime_error on I/O

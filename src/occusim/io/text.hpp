@@ -7,7 +7,8 @@
 
 namespace occusim::io {
 
-// S with every byte below 0x20 and 0x7F written as \n, \r, \t or \xNN; other bytes (UTF-8) kept.
+// S with every C0 control and DEL written as \n, \r, \t or \xNN, every C1 control (U+0080..U+009F)
+// as \uNNNN and every byte that is not part of valid UTF-8 as \xNN; other UTF-8 text kept.
 std::string printable(std::string_view s);
 
 }  // namespace occusim::io

@@ -1,5 +1,6 @@
 // Data: every cache and scratch buffer of the algorithms, sized once per Model (DESIGN.md decision 1).
-// A dynamics evaluation allocates nothing; each algorithm checks fits() first.
+// A dynamics evaluation allocates nothing (once the Kane buffers are sized, below); each algorithm
+// checks fits() first.
 // All vectors are in inertial (R) components unless the name says otherwise.
 // Stage: "kin" = filled by kinematics(), "kane" = by kane(), "force" = by the force elements.
 // The "kane" buffers (the partial velocities over each segment's chain and the dense nv x nv a_pq,
@@ -7,6 +8,7 @@
 // by the constructor: the articulated-body path, the default, needs none of them, and for a large
 // model they are most of the memory (10,000 segments: 3 x 3 GB; issue 18, item 10).
 #pragma once
+#include <optional>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -86,7 +88,7 @@ struct Data {
   VecX forcing;            // seed f_p (Eq. 24), nv
   VecX generalized_active; // seed F_p (Eq. 18), nv
   MatX factor;             // tree-sparse Cholesky factor L of a_pq = L^T L (lower triangle), nv x nv
-  Eigen::LLT<MatX> llt;    // dense Cholesky of a_pq (reference path, solve_accelerations_dense)
+  std::optional<Eigen::LLT<MatX>> llt;    // dense Cholesky of a_pq (reference path, solve_accelerations_dense)
   VecX udot;               // generalized accelerations, nv
   VecX qdot;               // coordinate rates, nq
   // force elements (model/elements.hpp)

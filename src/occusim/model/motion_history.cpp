@@ -17,7 +17,7 @@ Table resample_uniform(const Table& t, double step) {
   const double count = resample_sample_count(t1 - t0, step);
   if (!(count <= kMaxResampledPoints))
     throw std::invalid_argument("resampling with step " + std::to_string(step) + " gives " +
-                                std::to_string(count) + " samples; at most 1e7");
+                                std::to_string(count) + " samples; at most " + std::to_string(kMaxResampledPoints));
   const auto n = static_cast<std::size_t>(count) - 1;
   Table out;
   for (std::size_t i = 0; i <= n; ++i) out.x.push_back(t0 + static_cast<double>(i) * step);

@@ -1,11 +1,13 @@
 #include "occusim/output/channels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "occusim/dynamics/joint_loads.hpp"
 #include "occusim/math/rotations.hpp"
 #include "occusim/math/units.hpp"
+#include "occusim/sim/run.hpp"
 
 namespace occusim::output {
 
@@ -159,6 +161,13 @@ void sample(const Model& m, const model::State& s, const Data& d, std::vector<do
     push3(lc.moment, row, i);
   }
   for (int e = 0; e < d.element_out.size(); ++e) row[i++] = d.element_out[e];
+}
+
+void sample_finite(const Model& m, const model::State& s, const Data& d, const std::vector<Channel>& channels,
+                   std::vector<double>& row) {
+  sample(m, s, d, row);
+  for (std::size_t i = 0; i < row.size(); ++i)
+    if (!std::isfinite(row[i])) throw sim::NonFiniteSample{i < channels.size() ? channels[i].name : "?"};
 }
 
 }  // namespace occusim::output

@@ -24,5 +24,9 @@ std::vector<Channel> channel_list(const model::Model& m);
 // One row of channel values for a state whose forward dynamics and accelerations are in d
 // (dynamics::forward_dynamics then dynamics::joint_loads, as sim::run's observer gets it). row.size() == channel_list(m).size().
 void sample(const model::Model& m, const model::State& s, const model::Data& d, std::vector<double>& row);
+// sample(), then throws sim::NonFiniteSample naming the first channel of the row that is not
+// finite (issue 18, item 5): what `occusim run` writes is always finite.
+void sample_finite(const model::Model& m, const model::State& s, const model::Data& d,
+                   const std::vector<Channel>& channels, std::vector<double>& row);
 
 }  // namespace occusim::output

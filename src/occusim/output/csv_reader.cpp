@@ -5,7 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace occusim::output {
@@ -30,8 +30,10 @@ std::vector<std::string> split_cells(const std::string& line) {
   }
 }
 
-// "name [unit]" -> {name, unit}; a header without brackets has an empty unit.
-Channel parse_header_cell(const std::string& cell) {
+// "name [unit]" -> {name, unit}; a header without brackets has an empty unit. Control characters
+// are escaped here, once (io::printable): names and units reach messages, tables and terminals.
+Channel parse_header_cell(const std::string& raw) {
+  const std::string cell = io::printable(raw);
   const auto open = cell.rfind(" [");
   if (open == std::string::npos || cell.empty() || cell.back() != ']') return {cell, ""};
   return {cell.substr(0, open), cell.substr(open + 2, cell.size() - open - 3)};
@@ -44,14 +46,11 @@ void read_comment(const std::string& line, ChannelTable& t) {
   std::string reason = line.substr(tag.size());
   if (!reason.empty() && reason[0] == ':') reason.erase(0, 1);
   reason = trim(reason);
-  t.incomplete = reason.empty() ? "no reason given" : reason;
+  t.incomplete = reason.empty() ? "no reason given" : io::printable(reason);
 }
 
-// A header name in a message: control characters escaped, at most 60 characters.
-std::string shown(const std::string& name) {
-  const std::string p = io::printable(name);
-  return p.size() <= 60 ? p : p.substr(0, 57) + "...";
-}
+// A header name (already printable) in a message: at most 60 characters.
+std::string shown(const std::string& name) { return name.size() <= 60 ? name : name.substr(0, 57) + "..."; }
 
 void parse_row(const std::string& line, ChannelTable& t, const std::string& where) {
   const auto cells = split_cells(line);
@@ -78,9 +77,7 @@ int ChannelTable::find(const std::string& name) const {
 }
 
 ChannelTable read_channels_csv(const std::string& path) {
-  io::require_regular_file(path, io::kMaxDataBytes);  // no device, FIFO or directory
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(io::errno_message("cannot read " + path));
+  std::istringstream in(io::read_regular_file(path, io::kMaxDataBytes));  // no device, FIFO or directory
   ChannelTable t;
   std::string line;
   for (long n = 1; std::getline(in, line); ++n) {

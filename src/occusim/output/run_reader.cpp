@@ -36,7 +36,7 @@ scenario::PlotAxis axis_of(const nlohmann::json& j) {
 
 int RunColumns::column(const std::string& channel) const {
   const auto it = index.find(channel);
-  if (it == index.end()) throw std::runtime_error("no channel \"" + channel + "\" in channels.csv");
+  if (it == index.end()) throw std::runtime_error("no channel \"" + io::printable(channel) + "\" in channels.csv");
   return it->second;
 }
 

@@ -89,7 +89,9 @@ std::string injury_table(const injury::Evaluation& e) {
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {
-  io::write_file_atomically(path, j.dump(2) + '\n');
+  // error_handler::replace: invalid UTF-8 from a scenario (yaml-cpp does not check it) becomes U+FFFD
+  // instead of throwing after channels.csv is already in place.
+  io::write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
 }
 
 }  // namespace occusim::output

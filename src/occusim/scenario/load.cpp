@@ -250,6 +250,19 @@ void read_sections_without_references(Reader& r, const Field& root, Scenario& sc
     if (!is_unresolved_reference(d.message)) r.error(d, d.message);
 }
 
+// The sites of the keys the work limits name (Scenario::key_sites), so that their errors point
+// into the file as it was loaded.
+void record_key_sites(Reader& r, const Field& root, std::map<std::string, Diagnostic>& sites) {
+  for (const std::string path : {"duration", "output.rate", "integrator.step", "integrator.max_step",
+                                 "integrator.formulation", "settle.duration"}) {
+    const auto dot = path.find('.');
+    const auto parent = dot == std::string::npos ? std::optional<Field>(root) : r.optional(root, path.substr(0, dot));
+    if (!parent || !parent->node.IsMap()) continue;
+    if (const auto f = r.optional(*parent, dot == std::string::npos ? path : path.substr(dot + 1)))
+      sites[path] = r.site(*f);
+  }
+}
+
 Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir) {
   Scenario sc;
   sc.file = r.file();
@@ -267,6 +280,7 @@ Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir
   read_integrator(r, root, sc.integrator, sc.output.rate);
   read_settle(r, root, sc.settle);
   read_vehicle(r, root, base_dir, sc.model.vehicle);
+  record_key_sites(r, root, sc.key_sites);
   // Every section is read whatever failed before it (a misspelt `titel:` used to hide every
   // error of the force elements, injury and plots); only the bodies are a prerequisite.
   switch (read_bodies(r, root, sc.model)) {
@@ -324,10 +338,8 @@ Scenario load_file(const std::string& path) {
   std::string text;
   try {  // a regular file of at most kMaxScenarioBytes: /dev/zero or a FIFO is refused at once
     text = io::read_regular_file(path, io::kMaxScenarioBytes);
-  } catch (const std::runtime_error& e) {
-    std::string why = e.what();
-    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
-    throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot read the scenario file: " + why}});
+  } catch (const io::FileError& e) {
+    throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot read the scenario file: " + e.reason}});
   }
   std::string base = std::filesystem::path(path).parent_path().string();
   return load_string(text, path, base.empty() ? "." : base);

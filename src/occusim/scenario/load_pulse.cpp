@@ -6,10 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <span>
 
+#include "occusim/io/files.hpp"
 #include "occusim/model/motion_history.hpp"
 #include "occusim/scenario/load_parts.hpp"
 #include "occusim/math/units.hpp"
@@ -98,7 +99,7 @@ int column_index(const std::vector<std::string>& header, const std::string& name
 
 struct CsvFile {
   std::string label;  // `CSV file "pulse.csv"`, for messages
-  std::ifstream in;
+  std::istringstream in;  // the whole file, read by io::read_regular_file
   int line_no = 0;    // 1-based number of the last line read
 };
 
@@ -145,11 +146,16 @@ bool read_csv(Reader& r, const Field& ch, const Field& csv, const Field& pulse, 
   const auto col = r.required(ch, "column");
   if (!name || !col || !r.get(ch, "column", value_name)) return false;
   const std::filesystem::path path = std::filesystem::path(base_dir) / *name;  // an absolute *name wins
-  std::error_code ec;  // a directory, FIFO or device (/dev/zero would be read forever) is no CSV file
+  // A directory, FIFO or device (/dev/zero would be read forever) is no CSV file (io::read_regular_file).
+  std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     return fail(r, csv, "CSV file \"" + *name + "\" is not a regular file (looked for " + path.string() + ")");
-  CsvFile f{"CSV file \"" + *name + "\"", std::ifstream(path)};
-  if (!f.in) return fail(r, csv, "cannot read " + f.label + " (looked for " + path.string() + ")");
+  CsvFile f{"CSV file \"" + *name + "\"", {}};
+  try {
+    f.in.str(io::read_regular_file(path.string(), io::kMaxDataBytes));
+  } catch (const io::FileError& e) {
+    return fail(r, csv, "cannot read " + f.label + " (looked for " + path.string() + "): " + e.reason);
+  }
   std::vector<std::string> header;
   std::string text;
   if (!next_row(f, header, text))

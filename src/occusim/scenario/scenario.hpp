@@ -7,6 +7,7 @@
 #pragma once
 #include <cstddef>
 #include <stdexcept>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,10 @@ struct Scenario {
   // empty without a pretensioner), for the check that can only be made on the settled occupant
   // (forces::BeltFitError).
   std::vector<Diagnostic> pretensioner_sites;
+  // Where the keys the work estimate names are ("duration", "output.rate", "integrator.step",
+  // "integrator.max_step", "integrator.formulation", "settle.duration"), for its errors
+  // (work_estimate.hpp); a key left at its default is absent.
+  std::map<std::string, Diagnostic> key_sites;
 };
 
 // At most this many diagnostics are kept (the first in file order), then one "and N more errors":

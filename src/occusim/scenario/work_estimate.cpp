@@ -2,9 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 namespace occusim::scenario {
 
@@ -31,22 +28,12 @@ double settle_phases(const Scenario& sc) {
   return 1.0;
 }
 
-// Where `path` ("integrator.max_step") is in sc.file, for the diagnostic; line 0 when unknown.
+// Where `path` ("integrator.max_step") is in the file, as the loader recorded it (Scenario::key_sites);
+// line 0 when the key was left at its default.
 Diagnostic site(const Scenario& sc, const std::string& path) {
-  Diagnostic d{sc.file, 0, 0, path, ""};
-  try {
-    YAML::Node node = YAML::LoadFile(sc.file);
-    std::stringstream keys(path);
-    for (std::string key; std::getline(keys, key, '.');) {
-      if (!node.IsMap()) return d;
-      const YAML::Node child = static_cast<const YAML::Node&>(node)[key];
-      if (!child) return d;
-      node.reset(child);
-    }
-    d.line = node.Mark().line + 1;
-    d.column = node.Mark().column + 1;
-  } catch (const std::exception&) {  // unreadable or not YAML (a string scenario): no location
-  }
+  const auto it = sc.key_sites.find(path);
+  Diagnostic d = it != sc.key_sites.end() ? it->second : Diagnostic{sc.file, 0, 0, path, ""};
+  d.message.clear();
   return d;
 }
 

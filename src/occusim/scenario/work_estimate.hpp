@@ -47,8 +47,8 @@ struct WorkEstimate {
 WorkEstimate estimate_work(const Scenario& sc, std::size_t columns);
 
 // One diagnostic per limit exceeded, at the key most out of the ordinary (the message names the
-// others); the key's line and column are looked up in sc.file (0 when it cannot be read, e.g. a
-// scenario loaded from a string, or when the key is absent and its default applies).
+// others), at the line and column the loader recorded (Scenario::key_sites; 0 when the key is
+// absent and its default applies).
 std::vector<Diagnostic> work_limit_errors(const Scenario& sc, const WorkEstimate& w);
 
 }  // namespace occusim::scenario

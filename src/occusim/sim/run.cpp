@@ -36,6 +36,15 @@ void project(System& sys, VecX& y) {
   model::pack(sys.scratch, y);
 }
 
+// diagnose_failure() adds the segment, the element at fault and a hint to the message.
+void stop_non_finite(const std::string& channel, double t, Result& r) {
+  r.outcome = Outcome::NonFinite;
+  r.t_end = t;
+  std::ostringstream msg;
+  msg << "numerical failure at t = " << t << " s: output channel " << channel << " is not finite";
+  r.message = msg.str();
+}
+
 void emit(System& sys, const VecX& y, double t, const Observer& observe, Result& r) {
   model::unpack(y, t, sys.scratch);
   model::normalize_quaternions(sys.m, sys.scratch);
@@ -47,20 +56,20 @@ void emit(System& sys, const VecX& y, double t, const Observer& observe, Result&
   dynamics::joint_loads(sys.m, sys.scratch, sys.d);  // accelerations and transmitted joint loads
   check_bryant_singularity(sys.m, sys.scratch, r);
   check_swing_singularity(sys.m, sys.d, t, r);
-  if (const std::string channel = non_finite_output(sys.m, sys.d); !channel.empty()) {
-    r.outcome = Outcome::NonFinite;  // the sample is not written: every row written is finite
-    r.t_end = t;
-    std::ostringstream msg;
-    msg << "numerical failure at t = " << t << " s: output channel " << channel << " is not finite";
-    r.message = msg.str();  // diagnose_failure() adds the segment, the element at fault and a hint
-    return;
-  }
+  if (const std::string channel = non_finite_output(sys.m, sys.d); !channel.empty())
+    return stop_non_finite(channel, t, r);  // the sample is not written: every row written is finite
   if (!sys.d.udot.allFinite()) {
     r.outcome = Outcome::NonFinite;
     r.t_end = t;
     return;
   }
-  if (observe) observe(sys.scratch, sys.d);
+  if (observe) {
+    try {
+      observe(sys.scratch, sys.d);
+    } catch (const NonFiniteSample& e) {
+      return stop_non_finite(e.channel, t, r);  // the observer kept nothing of this sample
+    }
+  }
   sys.guard.check(sys.m, sys.d, t, r);  // after the observer: the sample that shows the runaway is kept
 }
 

@@ -46,8 +46,14 @@ struct Result {
 };
 
 // Called at each output time with the state and its Data (forward dynamics and accelerations
-// evaluated), in time order.
+// evaluated), in time order. An observer whose sample is not finite throws NonFiniteSample before
+// keeping it: the run then stops with Outcome::NonFinite naming the channel.
 using Observer = std::function<void(const model::State&, const model::Data&)>;
+// A channel computed from finite state can still overflow (w x (w x r) at a joint, an angle in
+// degrees), so the sampler checks its own row too (issue 18, item 5).
+struct NonFiniteSample {
+  std::string channel;  // the first channel that is not finite
+};
 // Called now and then with the time reached.
 using Progress = std::function<void(double t)>;
 

@@ -55,6 +55,8 @@ struct System {
   System(const model::Model& model, const model::State& start, const Options& opt)
       : m(model), d(model), scratch(start), formulation(opt.formulation), damping(opt.settle_damping),
         initial(start) {
+    // Kane's buffers now, not inside the run's first evaluation: a run's steps allocate nothing.
+    if (formulation == dynamics::Formulation::Kane) model::allocate_kane(model, d);
     for (std::size_t i = 0; i < model.element_channels.size(); ++i)
       if (model.element_channels[i].unit == "N" || model.element_channels[i].unit == "N m")
         guard.force_channels.push_back(static_cast<int>(i));
