@@ -198,6 +198,18 @@ TEST(BoundedWork, Dopri5BlowUpOnAStiffContactGetsTheContactHint) {
   EXPECT_TRUE(has(c, "contact stiffness too high for the step")) << c.output;
 }
 
+// No data row of a channels.csv holds inf or nan (to_chars writes them so).
+void expect_every_row_finite(const fs::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    if (line.rfind('#', 0) == 0) continue;
+    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+  }
+}
+
 // fails before issue 18 (commit 63ae30c): a belt point at 1e308 gave inf/nan belt columns, exit 0
 // and complete: true.
 TEST(BoundedWork, NonFiniteOutputStopsTheRunNamingTheChannel) {
@@ -214,15 +226,7 @@ TEST(BoundedWork, NonFiniteOutputStopsTheRunNamingTheChannel) {
   std::ifstream in(dir / "out" / "summary.json");
   ASSERT_TRUE(in);
   EXPECT_EQ(nlohmann::json::parse(in)["complete"], false);
-  // Every row written is finite.
-  std::ifstream csv(dir / "out" / "channels.csv");
-  std::string line;
-  std::getline(csv, line);
-  while (std::getline(csv, line)) {
-    if (line.rfind('#', 0) == 0) continue;
-    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
-    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
-  }
+  expect_every_row_finite(dir / "out" / "channels.csv");
 }
 
 // A free ball spinning at 1e160 rad/s about its x axis, its joint origin 5 cm off its centre: w and
@@ -241,14 +245,7 @@ TEST(BoundedWork, ChannelOverflowingFromFiniteStateStopsTheRun) {
   EXPECT_EQ(c.exit_code, 3) << c.output;
   EXPECT_TRUE(has(c, ".acc")) << c.output;
   EXPECT_TRUE(has(c, "is not finite")) << c.output;
-  std::ifstream csv(dir / "out" / "channels.csv");
-  std::string line;
-  std::getline(csv, line);
-  while (std::getline(csv, line)) {
-    if (line.rfind('#', 0) == 0) continue;
-    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
-    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
-  }
+  expect_every_row_finite(dir / "out" / "channels.csv");
 }
 
 }  // namespace
