@@ -145,7 +145,9 @@ endif()
 enable_testing()
 # The sanitizer build runs the unit tests only (tests/unit): the validation tests re-run whole
 # crash scenarios, which under ASan would take most of CI's time budget (docs/reliability.md).
-if(OCCUSIM_SANITIZE)
+# OCCUSIM_SANITIZE_ALL_TESTS keeps them (`make test-sanitize-all`, a one-off check, not in CI).
+option(OCCUSIM_SANITIZE_ALL_TESTS "With OCCUSIM_SANITIZE: build the validation tests too" OFF)
+if(OCCUSIM_SANITIZE AND NOT OCCUSIM_SANITIZE_ALL_TESTS)
   file(GLOB OCCUSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp)
 else()
   file(GLOB OCCUSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp tests/validation/*.cpp)
