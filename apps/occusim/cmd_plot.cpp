@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "cli.hpp"
@@ -107,6 +108,10 @@ int plot(const PlotArgs& a) {
   for (const auto& r : runs) ptrs.push_back(&r);
   const fs::path out = a.outdir.empty() ? fs::path(a.runs[0]) : fs::path(a.outdir);
   fs::create_directories(out);
+  // Figures into the run directory itself: not while a run writes there (io::DirectoryLock). A
+  // directory of its own (-o) takes no lock file (docs/figures/ would otherwise get one).
+  std::optional<io::DirectoryLock> lock;
+  if (a.outdir.empty()) lock.emplace(out.string());
   const auto format = a.format == "png" ? output::FigureFormat::Png : output::FigureFormat::Svg;
   TempDir tmp;  // gnuplot reads and writes only here, under names made of numbers
   int index = 0;

@@ -175,6 +175,9 @@ TEST(Security, SecondRunIntoALockedDirectoryIsRefused) {
     EXPECT_EQ(slurp(dir / "channels.csv"), before);  // nothing of the refused run was written
     const Cmd r = run_cli("report " + dir.string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
+    const Cmd p = run_cli("plot -q " + dir.string());  // figures into the run directory: locked too
+    EXPECT_EQ(p.exit_code, 1) << p.output;
+    EXPECT_NE(p.output.find("in use by another occusim run"), std::string::npos) << p.output;
   }
   small_run(dir);  // released with its holder
 }
