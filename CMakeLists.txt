@@ -143,15 +143,9 @@ if(OCCUSIM_FUZZ)
 endif()
 
 enable_testing()
-# The sanitizer build runs the unit tests only (tests/unit): the validation tests re-run whole
-# crash scenarios, which under ASan would take most of CI's time budget (docs/reliability.md).
-# OCCUSIM_SANITIZE_ALL_TESTS keeps them (`make test-sanitize-all`, a one-off check, not in CI).
-option(OCCUSIM_SANITIZE_ALL_TESTS "With OCCUSIM_SANITIZE: build the validation tests too" OFF)
-if(OCCUSIM_SANITIZE AND NOT OCCUSIM_SANITIZE_ALL_TESTS)
-  file(GLOB OCCUSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp)
-else()
-  file(GLOB OCCUSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp tests/validation/*.cpp)
-endif()
+# Every test, the sanitizer build's too (issue 18, item 8: the whole suite clean under ASan + UBSan;
+# with the unity build and the PCH its validation tests cost about 80 s more than the unit tests).
+file(GLOB OCCUSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/unit/*.cpp tests/validation/*.cpp)
 add_executable(occusim_tests ${OCCUSIM_TEST_SOURCES})
 # It replaces malloc/calloc/realloc: compiled on its own, beside no other code.
 set_source_files_properties(tests/unit/alloc_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -6,7 +6,7 @@ ifeq ($(CI),true)
   CMAKE_FLAGS += -DOCCUSIM_WERROR=ON
 endif
 
-.PHONY: setup build test test-sanitize test-sanitize-all fuzz demo examples sensitivity bench clean
+.PHONY: setup build test test-sanitize fuzz demo examples sensitivity bench clean
 
 setup:
 	@bash scripts/setup.sh
@@ -18,20 +18,12 @@ build: setup
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 600
 
-# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (CMakePresets.json `asan-ubsan`,
+# Every test under AddressSanitizer + UndefinedBehaviorSanitizer (CMakePresets.json `asan-ubsan`,
 # build dir build-asan; builds only occusim and occusim_tests). docs/reliability.md.
 test-sanitize: setup
 	cmake --preset asan-ubsan
 	cmake --build --preset asan-ubsan -j$(JOBS)
 	ctest --preset asan-ubsan
-
-# The whole suite (unit and validation tests) under ASan + UBSan, build dir build-asan-all: a one-off
-# check of issue 18 (about 10 min to build, a few to run), too slow for .ci/run (docs/reliability.md).
-test-sanitize-all: setup
-	cmake -S . -B build-asan-all -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DOCCUSIM_SANITIZE=ON \
-	  -DOCCUSIM_SANITIZE_ALL_TESTS=ON -DOCCUSIM_BENCH=OFF
-	cmake --build build-asan-all -j$(JOBS) --target occusim occusim_tests
-	cd build-asan-all && ctest --output-on-failure -j$(JOBS) --timeout 1800
 
 # libFuzzer for FUZZ_SECONDS per target (clang; build dir build-fuzz): the scenario loader and the
 # in-memory run of what loads (seeds: the shipped scenarios and tests/data), then what `occusim
@@ -86,4 +78,4 @@ bench: build
 	$(BUILD)/occusim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 clean:
-	rm -rf $(BUILD) build-asan build-asan-all build-fuzz results
+	rm -rf $(BUILD) build-asan build-fuzz results
