@@ -17,11 +17,15 @@ std::string errno_message(const std::string& what) { return what + ": " + std::s
 
 namespace {
 
-// The process's umask, read without changing it for longer than two calls.
+// The process's umask. Reading it means setting it, so it is read once, at the first output (before
+// any thread of a study could create a file in between); occusim never changes it.
 mode_t current_umask() {
-  const mode_t m = ::umask(022);
-  ::umask(m);
-  return m;
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
 }
 
 // DIR/.NAME.XXXXXX: hidden, in the same directory (so rename() is atomic), unique per process.
