@@ -83,8 +83,10 @@ void run_gnuplot(const fs::path& script, const fs::path& log) {
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
   const std::string how = WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
                                             : "signal " + std::to_string(WTERMSIG(status));
-  throw std::runtime_error("gnuplot failed (" + how + ") on " + script.filename().string() + ":\n" +
-                           io::printable(io::read_regular_file(log.string(), io::kMaxDataBytes)));
+  std::string said = io::read_regular_file(log.string(), io::kMaxDataBytes);
+  constexpr std::size_t kShown = 16384;  // gnuplot's last words are the error
+  if (said.size() > kShown) said = "[...]" + said.substr(said.size() - kShown);
+  throw std::runtime_error("gnuplot failed (" + how + ") on " + script.filename().string() + ":\n" + io::printable(said));
 }
 
 // Every plot name of the runs, first seen first (the first run's order, then any others').
@@ -102,16 +104,20 @@ int plot(const PlotArgs& a) {
     std::cerr << "occusim plot: several run directories overlay into one set of figures: give -o DIR\n";
     return kExitUsage;
   }
+  const fs::path out = a.outdir.empty() ? fs::path(a.runs[0]) : fs::path(a.outdir);
+  fs::create_directories(out);
+  // Figures into a run directory (the default, or -o naming one): not while a run writes there,
+  // and taken before the run's files are read (io::DirectoryLock). A directory of its own takes no
+  // lock file (docs/figures/ would otherwise get one).
+  std::optional<io::DirectoryLock> lock;
+  for (const auto& d : a.runs) {
+    std::error_code ec;
+    if (!lock && fs::equivalent(out, d, ec)) lock.emplace(out.string());
+  }
   std::vector<output::RunDir> runs;
   for (const auto& d : a.runs) runs.push_back(output::read_run_dir(d));
   std::vector<const output::RunDir*> ptrs;
   for (const auto& r : runs) ptrs.push_back(&r);
-  const fs::path out = a.outdir.empty() ? fs::path(a.runs[0]) : fs::path(a.outdir);
-  fs::create_directories(out);
-  // Figures into the run directory itself: not while a run writes there (io::DirectoryLock). A
-  // directory of its own (-o) takes no lock file (docs/figures/ would otherwise get one).
-  std::optional<io::DirectoryLock> lock;
-  if (a.outdir.empty()) lock.emplace(out.string());
   const auto format = a.format == "png" ? output::FigureFormat::Png : output::FigureFormat::Svg;
   TempDir tmp;  // gnuplot reads and writes only here, under names made of numbers
   int index = 0;

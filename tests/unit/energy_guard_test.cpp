@@ -87,24 +87,37 @@ namespace {
 
 // Issue 18, item 5 (review): the row itself is checked. output::sample_finite throws naming the
 // first channel that is not finite, and a run whose observer throws it stops there, NonFinite,
-// with that channel and the time, keeping only the samples before it.
-TEST(FiniteOutput, ObserverThatFindsANonFiniteRowStopsTheRunNamingTheChannel) {
-  const auto sc = falling_box(0.05);
+// with that channel and that sample's time, keeping only the samples before it and calling the
+// observer no more. The break at 19.6 ms falls inside a Dopri5 step (1 ms, ten samples): the
+// second review found the Dopri5 loop went on emitting the step's later samples.
+void expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method method) {
+  auto sc = falling_box(0.05);
+  sc.integrator.method = method;
   const auto channels = output::channel_list(sc.model);
   std::vector<double> row(channels.size());
-  int kept = 0;
+  int kept = 0, calls = 0;
   const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+    ++calls;
     model::Data broken = d;
-    if (s.t >= 0.01995) broken.seg[0].a_IO.x() = std::numeric_limits<double>::infinity();  // from 20 ms on
+    if (s.t >= 0.01955) broken.seg[0].a_IO.x() = std::numeric_limits<double>::infinity();  // from 19.6 ms on
     output::sample_finite(sc.model, s, broken, channels, row);
     ++kept;
   });
   EXPECT_EQ(r.outcome, sim::Outcome::NonFinite);
-  EXPECT_NEAR(r.t_end, 0.02, 1e-12);
-  EXPECT_NE(r.message.find("t = 0.02 s: output channel "), std::string::npos) << r.message;
+  EXPECT_NEAR(r.t_end, 0.0196, 1e-12);
+  EXPECT_NE(r.message.find("t = 0.0196 s: output channel "), std::string::npos) << r.message;
   EXPECT_NE(r.message.find(".acc."), std::string::npos) << r.message;  // the joint origin's acceleration
   EXPECT_NE(r.message.find("is not finite"), std::string::npos) << r.message;
-  EXPECT_EQ(kept, 200);  // 0..19.9 ms at the default 10 kHz
+  EXPECT_EQ(kept, 196);  // 0..19.5 ms at the default 10 kHz
+  EXPECT_EQ(calls, 197);  // and the broken one: none after it
+}
+
+TEST(FiniteOutput, ObserverThatFindsANonFiniteRowStopsTheRunThereDopri5) {
+  expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method::Dopri5);
+}
+
+TEST(FiniteOutput, ObserverThatFindsANonFiniteRowStopsTheRunThereRk4) {
+  expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method::Rk4);
 }
 
 }  // namespace

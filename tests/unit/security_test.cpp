@@ -95,6 +95,10 @@ TEST(Security, PrintableEscapesC0C1AndInvalidUtf8AndKeepsText) {
   EXPECT_EQ(io::printable("\x9b" "31m \xff"), "\\x9B31m \\xFF");     // not UTF-8
   EXPECT_EQ(io::printable("Kraft \xc3\xa9 \xe2\x82\xac"), "Kraft \xc3\xa9 \xe2\x82\xac");  // é and € kept
   EXPECT_EQ(io::printable("\xed\xa0\x80"), "\\xED\\xA0\\x80");    // a UTF-16 surrogate is not UTF-8
+  EXPECT_EQ(io::printable("a\xe2\x82"), "a\\xE2\\x82");              // truncated at the end
+  EXPECT_EQ(io::printable("\xc0\xaf\xe0\x80\xaf"), "\\xC0\\xAF\\xE0\\x80\\xAF");  // overlong forms
+  EXPECT_EQ(io::printable("\xf0\x9f\x98\x80"), "\xf0\x9f\x98\x80");  // U+1F600, four bytes, kept
+  EXPECT_EQ(io::printable("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // beyond U+10FFFF
 }
 
 TEST(Security, PlotNameFromPlotsJsonMustBeAValidName) {
@@ -175,6 +179,7 @@ TEST(Security, SecondRunIntoALockedDirectoryIsRefused) {
     EXPECT_EQ(slurp(dir / "channels.csv"), before);  // nothing of the refused run was written
     const Cmd r = run_cli("report " + dir.string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("in use by another occusim run"), std::string::npos) << r.output;
     const Cmd p = run_cli("plot -q " + dir.string());  // figures into the run directory: locked too
     EXPECT_EQ(p.exit_code, 1) << p.output;
     EXPECT_NE(p.output.find("in use by another occusim run"), std::string::npos) << p.output;

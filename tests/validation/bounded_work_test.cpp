@@ -201,6 +201,7 @@ TEST(BoundedWork, Dopri5BlowUpOnAStiffContactGetsTheContactHint) {
 // No data row of a channels.csv holds inf or nan (to_chars writes them so).
 void expect_every_row_finite(const fs::path& csv_path) {
   std::ifstream csv(csv_path);
+  ASSERT_TRUE(csv) << csv_path;
   std::string line;
   std::getline(csv, line);
   while (std::getline(csv, line)) {
@@ -231,8 +232,10 @@ TEST(BoundedWork, NonFiniteOutputStopsTheRunNamingTheChannel) {
 
 // A free ball spinning at 1e160 rad/s about its x axis, its joint origin 5 cm off its centre: w and
 // the loads are finite (isotropic inertia: no gyroscopic torque), but the centripetal acceleration
-// w^2 r is 5e318, beyond double. The run stops naming the channel, and writes no inf (fails before
-// issue 18, commit 63ae30c: the rows held inf and the run completed).
+// w^2 r is 5e318, beyond double. The run stops at t = 0 naming an acceleration channel, and writes
+// no inf (fails before issue 18, commit 63ae30c: the rows held inf and the run completed). Which of
+// the two checks catches it (the state's, sim/finite_output.cpp, or the row's, sample_finite) is not
+// asserted; FiniteOutput.* in energy_guard_test.cpp tests the row's alone.
 TEST(BoundedWork, ChannelOverflowingFromFiniteStateStopsTheRun) {
   const fs::path dir = test::fresh_temp_dir();
   std::ofstream(dir / "spin.yaml") << "duration: 0.01\ngravity: off\noutput: {rate: 1000}\n"

@@ -89,7 +89,7 @@ bool solve_accelerations(const Model& m, Data& d) {
 }
 
 bool solve_accelerations_dense(Data& d) {
-  if (!d.llt) d.llt.emplace(d.nv);  // allocate_kane sizes it with a_pq; this for a Data used otherwise
+  if (!d.llt) d.llt.emplace(d.nv);  // the reference path's check only: its first call allocates
   Eigen::LLT<MatX>& llt = *d.llt;
   llt.compute(d.mass_matrix);
   if (llt.info() != Eigen::Success) return false;

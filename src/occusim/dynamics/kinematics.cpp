@@ -55,8 +55,12 @@ void segment_kinematics(const Model& m, const State& s, Data& d, std::size_t k) 
 
   sd.R_IK = f.R_IK;
   sd.p_IO = p_IOP + xi_I;
-  sd.w_IK = f.w_IP + sd.H * u_joint;  // seed Eq. (9)
-  sd.v_IO = v_IOP + f.w_IP.cross(xi_I) + sd.T * u_joint;
+  sd.w_IK = f.w_IP;  // seed Eq. (9)
+  sd.v_IO = v_IOP + f.w_IP.cross(xi_I);
+  if (seg.nv > 0) {  // a fixed joint's H and T have no columns: Eigen's product would offset a null pointer
+    sd.w_IK += sd.H * u_joint;
+    sd.v_IO += sd.T * u_joint;
+  }
   const Vec3 r_I = sd.R_IK * seg.r;
   sd.p_IG = sd.p_IO + r_I;  // seed Eq. (14)
   sd.v_IG = sd.v_IO + sd.w_IK.cross(r_I);
@@ -94,7 +98,8 @@ void calc_qdot(const Model& m, const State& s, Data& d) {
 }
 
 void calc_accelerations(const Model& m, Data& d) {
-  model::allocate_kane(m, d);  // it reads the partial velocities (a no-op after kane() has run)
+  if (!d.kane_allocated)  // it reads kane()'s partial velocities and remainders
+    throw std::logic_error("calc_accelerations: needs partial_velocities() and kane() first");
   for (std::size_t k = 0; k < m.segments.size(); ++k) {
     const Segment& seg = m.segments[k];
     SegmentData& sd = d.seg[k];

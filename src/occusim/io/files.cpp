@@ -95,7 +95,7 @@ void write_file_atomically(const std::string& path, std::string_view text) {
 std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes) {
   // O_NONBLOCK: opening a FIFO (swapped in after any earlier check) returns at once instead of
   // waiting for a writer; the type and size are then checked on the open file itself (fstat).
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) throw FileError(path, std::strerror(errno));
   struct Closer {
     int fd;
@@ -109,7 +109,8 @@ std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes)
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
     throw FileError(path, std::to_string(st.st_size) + " bytes, more than the " + std::to_string(max_bytes) +
                                   " bytes occusim reads from such a file");
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) throw FileError(path, std::strerror(errno));
   std::string text;
   text.reserve(static_cast<std::size_t>(st.st_size));
   char buf[1 << 16];
@@ -141,6 +142,16 @@ bool still_linked(int fd, const std::string& path) {
          open_st.st_dev == path_st.st_dev && open_st.st_ino == path_st.st_ino;
 }
 
+// The pid into the lock file, for the message of a refused run; only into a file of our own with
+// one link (a hard link planted as the lock file is not truncated).
+void write_pid_if_own(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 || st.st_uid != ::geteuid()) return;
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  const bool written = ::ftruncate(fd, 0) == 0 && ::pwrite(fd, pid.data(), pid.size(), 0) > 0;
+  (void)written;  // the pid is for messages only
+}
+
 }  // namespace
 
 // An open-file-description lock (F_OFD_SETLK): it belongs to this open file, so no other fd of the
@@ -167,9 +178,7 @@ DirectoryLock::DirectoryLock(const std::string& dir) : path_((fs::path(dir) / ".
                           holder);
     }
     if (still_linked(fd_, path_)) {
-      const std::string pid = std::to_string(::getpid()) + "\n";
-      const bool written = ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) > 0;
-      (void)written;  // the pid is for messages only
+      write_pid_if_own(fd_);
       return;
     }
     ::close(fd_);
@@ -184,7 +193,7 @@ DirectoryLock::~DirectoryLock() {
 
 void DirectoryLock::remove_and_release() {
   if (fd_ < 0) return;
-  ::unlink(path_.c_str());
+  if (still_linked(fd_, path_)) ::unlink(path_.c_str());  // never another run's new lock file
   ::close(fd_);
   fd_ = -1;
 }

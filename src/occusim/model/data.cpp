@@ -33,7 +33,6 @@ void allocate_kane(const Model& model, Data& d) {
     sd.u_support = VecX::Zero(n);
   }
   d.mass_matrix = d.factor = MatX::Zero(d.nv, d.nv);
-  d.llt.emplace(d.nv);  // in place: copying an LLT not yet computed reads its uninitialized info
   d.kane_allocated = true;
 }
 

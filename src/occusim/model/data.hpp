@@ -3,8 +3,8 @@
 // checks fits() first.
 // All vectors are in inertial (R) components unless the name says otherwise.
 // Stage: "kin" = filled by kinematics(), "kane" = by kane(), "force" = by the force elements.
-// The "kane" buffers (the partial velocities over each segment's chain and the dense nv x nv a_pq,
-// its factor and LLT) are sized by allocate_kane() on the first evaluation of Kane's equations, not
+// The "kane" buffers (the partial velocities over each segment's chain and the dense nv x nv a_pq
+// and its factor) are sized by allocate_kane() on the first evaluation of Kane's equations, not
 // by the constructor: the articulated-body path, the default, needs none of them, and for a large
 // model they are most of the memory (10,000 segments: 3 x 3 GB; issue 18, item 10).
 #pragma once
@@ -88,6 +88,8 @@ struct Data {
   VecX forcing;            // seed f_p (Eq. 24), nv
   VecX generalized_active; // seed F_p (Eq. 18), nv
   MatX factor;             // tree-sparse Cholesky factor L of a_pq = L^T L (lower triangle), nv x nv
+  // Built in place by its only user, solve_accelerations_dense (Eigen's LLT copied before it is
+  // computed reads an uninitialized enum: UB), so a Data of a Kane run holds none.
   std::optional<Eigen::LLT<MatX>> llt;    // dense Cholesky of a_pq (reference path, solve_accelerations_dense)
   VecX udot;               // generalized accelerations, nv
   VecX qdot;               // coordinate rates, nq

@@ -99,7 +99,7 @@ WorkEstimate estimate_work(const Scenario& sc, std::size_t columns) {
   w.values = w.rows * w.columns;
   w.output_bytes = w.values * kCsvBytesPerValue;
   const double nv = sc.model.nv;
-  if (sc.integrator.formulation == IntegratorOptions::Formulation::Kane) w.dense_bytes = 3.0 * nv * nv * 8.0;
+  if (sc.integrator.formulation == IntegratorOptions::Formulation::Kane) w.dense_bytes = 2.0 * nv * nv * 8.0;  // a_pq and its factor
   for (const auto* tables : {&sc.model.vehicle.linear, &sc.model.vehicle.angular})
     for (const auto& t : *tables) w.pulse_points += static_cast<double>(t.x.size());
   return w;

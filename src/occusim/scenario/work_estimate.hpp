@@ -8,8 +8,8 @@
 //                      asked for 2e10 and spun for hours.
 //   kMaxOutputValues   1e8 output values (rows x columns): about 2 GB of channels.csv (~20 bytes a
 //                      value); `duration: 1e9` or `output.rate: 1e9` filled the disk at 150 MB/s.
-//   kMaxDenseBytes     2 GB of dense matrices: Kane's formulation keeps a_pq, its factor and its
-//                      LLT, 3 nv^2 doubles (10,000 segments: 20 GB); the articulated-body path
+//   kMaxDenseBytes     2 GB of dense matrices: Kane's formulation keeps a_pq and its factor,
+//                      2 nv^2 doubles (10,000 segments: 13 GB); the articulated-body path
 //                      (the default) keeps none (model/data.hpp).
 //   model::kMaxResampledPoints 1e6 points per resampled pulse channel (`resample:`), 16 MB:
 //                      checked while loading, before the grid is made (load_pulse.cpp; `resample:

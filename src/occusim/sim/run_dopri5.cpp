@@ -42,6 +42,7 @@ Result run_dopri5(System& sys, const Options& opt, const Observer& observe, cons
   const long n_out = output_count(opt);
   long next_out = 0;
   double t0 = 0.0;
+  bool stopped_at_sample = false;  // emit() ended the run: its time is the sample's, not the step's
   for (double t_end : interval_ends(sys.m, opt.duration)) {
     stepper.reset(sys, t0, y);  // a breakpoint is a kink in the forcing: restart there
     while (r.completed() && stepper.t() < t_end) {
@@ -52,15 +53,18 @@ Result run_dopri5(System& sys, const Options& opt, const Observer& observe, cons
       }
       // The projection moves y by O(tolerance); the FSAL derivative is kept (see dopri5.hpp).
       project(sys, stepper.y_mutable());
-      for (; next_out < n_out && output_time(opt, next_out) <= stepper.t() * (1.0 + 1e-12); ++next_out) {
+      // A step spans several output times: no sample after the one that ended the run is emitted.
+      for (; r.completed() && next_out < n_out && output_time(opt, next_out) <= stepper.t() * (1.0 + 1e-12);
+           ++next_out) {
         const double t = output_time(opt, next_out);
         stepper.dense(t, y_out);
         emit(sys, y_out, t, observe, r);
+        stopped_at_sample = !r.completed();
       }
       if (progress) progress(stepper.t());
       if (r.completed()) stop_requested(opt, r, stepper.t());
     }
-    if (r.outcome != Outcome::RunawayEnergy) r.t_end = stepper.t();
+    if (!stopped_at_sample) r.t_end = stepper.t();
     if (!r.completed()) break;
     y = stepper.y();
     t0 = t_end;
