@@ -10,6 +10,9 @@
 #include <sstream>
 #include <tuple>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
 #include "occusim/io/files.hpp"
 #include "occusim/scenario/load_parts.hpp"
 #include "occusim/scenario/scenario.hpp"
@@ -308,25 +311,56 @@ std::vector<Diagnostic> sorted(std::vector<Diagnostic> ds, const std::string& fi
 }
 }  // namespace
 
+namespace {
+
+// Where a second YAML document with content begins, if there is one. The parser is asked for two
+// documents at most: yaml-cpp 0.7's YAML::LoadAll loops forever on some malformed input (found by
+// fuzzing: tests/data/fuzz/yaml_loadall_hang.yaml), so it is not used.
+struct ContentProbe : YAML::EventHandler {
+  std::optional<YAML::Mark> first;  // of the document's first node with content
+  void note(const YAML::Mark& m) {
+    if (!first) first = m;
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnMapEnd() override {}
+};
+
+std::optional<YAML::Mark> second_document(const std::string& yaml_text) {
+  std::istringstream in(yaml_text);
+  YAML::Parser parser(in);
+  ContentProbe first, second;
+  if (!parser.HandleNextDocument(first) || !parser.HandleNextDocument(second)) return std::nullopt;
+  return second.first;
+}
+
+}  // namespace
+
 Scenario load_string(const std::string& yaml_text, const std::string& file_name_for_messages,
                      const std::string& base_dir_for_csv) {
   std::vector<Diagnostic> diagnostics;
   Reader r(file_name_for_messages, diagnostics);
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(yaml_text);
+    doc = YAML::Load(yaml_text);
+    // YAML::Load reads the first document only: what followed a `---` was silently ignored. (An
+    // empty document after a trailing `---` is harmless.)
+    if (const auto second = second_document(yaml_text))
+      r.error(*second, "", "a second YAML document (after `---`) is not read; a scenario file holds one document");
   } catch (const YAML::Exception& e) {
     r.error(e.mark, "", "YAML syntax error: " + e.msg);
     throw ScenarioError(diagnostics);
   }
-  // YAML::Load reads the first document only: what followed a `---` was silently ignored. (An
-  // empty document after a trailing `---` is harmless.)
-  for (std::size_t i = 1; i < docs.size(); ++i)
-    if (!docs[i].IsNull()) {
-      r.error(docs[i].Mark(), "", "a second YAML document (after `---`) is not read; a scenario file holds one document");
-      break;
-    }
-  const YAML::Node doc = docs.empty() ? YAML::Node() : docs[0];
   if (doc.IsNull())
     r.error(YAML::Mark::null_mark(), "", "the file is empty; expected a map of scenario keys");
   Scenario sc = doc.IsNull() ? Scenario{} : read_scenario(r, Field{doc, "", doc.Mark()}, base_dir_for_csv);
