@@ -1,10 +1,11 @@
 // libFuzzer target over what `occusim run` does after loading (docs/reliability.md "Fuzzing"): a
-// scenario that loads and whose estimated work is small (scenario::estimate_work) is settled and
-// run in memory, every output sample computed (output::sample) and recorded for the injury
+// scenario that loads is cut to its first 20 ms (and 20 ms of settling) and, if its estimated work
+// is then small (scenario::estimate_work), settled and run in memory, every output sample computed (output::sample) and recorded for the injury
 // criteria, as `occusim run` does, only without files. Any outcome is fine (complete, numerical
 // failure, a BeltFitError); a crash, a sanitizer report or a hang is a finding. Mutated force
 // laws, tables, NaN angles and absurd geometry reach the force elements this way, not only the
 // loader. CSV pulse paths resolve against tests/data/scenarios.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -22,11 +23,18 @@
 namespace {
 
 // Far below the command line's limits: a fuzz input must run in well under the 10 s timeout.
-constexpr double kFuzzMaxSteps = 2e4;
-constexpr double kFuzzMaxValues = 2e6;
+constexpr double kFuzzMaxSteps = 5e3;
+constexpr double kFuzzMaxValues = 5e5;
 
-void run_in_memory(const occusim::scenario::Scenario& sc) {
+// The first 20 ms of the run after at most 20 ms of settling: every force element still acts (the
+// occupant starts in contact with its seat and belts), and an input runs in well under the timeout
+// even under ASan (the default scenario's whole run took over 10 s there).
+constexpr double kFuzzMaxDuration = 0.02;
+
+void run_in_memory(occusim::scenario::Scenario sc) {
   namespace os = occusim;
+  sc.duration = std::min(sc.duration, kFuzzMaxDuration);
+  sc.settle.duration = std::min(sc.settle.duration, kFuzzMaxDuration);
   const auto channels = os::output::channel_list(sc.model);
   const auto w = os::scenario::estimate_work(sc, channels.size());
   if (!os::scenario::work_limit_errors(sc, w).empty()) return;  // `occusim run` refuses these too
