@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "occusim/scenario/scenario.hpp"
+#include "occusim/scenario/work_estimate.hpp"
 
 namespace occusim::cli {
 
@@ -20,9 +21,9 @@ constexpr int kExitNumerical = 3;
 // Loads a scenario; on error prints every diagnostic to stderr and returns nothing.
 std::optional<scenario::Scenario> load_or_report(const std::string& file);
 
-// Estimates the scenario's work and output (scenario/work_estimate.hpp); prints each limit it
-// exceeds as a diagnostic to stderr (as a warning with `force`). False when refused.
-bool work_within_limits(const scenario::Scenario& sc, bool force);
+// Prints each limit the estimated work exceeds (scenario/work_estimate.hpp) as a diagnostic to
+// stderr (as a warning with `force`). False when refused.
+bool work_within_limits(const scenario::Scenario& sc, const scenario::WorkEstimate& w, bool force);
 
 void add_run(CLI::App& app, int& exit_code);       // cmd_run.cpp
 void add_check(CLI::App& app, int& exit_code);     // cmd_inspect.cpp

@@ -2,11 +2,11 @@
 // test data with its own column names), the same evaluation as `occusim run` (injury/evaluate.hpp).
 #include <algorithm>
 #include <charconv>
-#include <stdexcept>
-#include <system_error>
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 
 #include "cli.hpp"
 #include "occusim/output/injury_channels.hpp"

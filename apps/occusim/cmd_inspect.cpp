@@ -4,7 +4,6 @@
 
 #include "cli.hpp"
 #include "occusim/output/channels.hpp"
-#include "occusim/scenario/work_estimate.hpp"
 
 namespace occusim::cli {
 
@@ -17,8 +16,7 @@ std::optional<scenario::Scenario> load_or_report(const std::string& file) {
   return std::nullopt;
 }
 
-bool work_within_limits(const scenario::Scenario& sc, bool force) {
-  const auto w = scenario::estimate_work(sc, output::channel_list(sc.model).size());
+bool work_within_limits(const scenario::Scenario& sc, const scenario::WorkEstimate& w, bool force) {
   const auto errors = scenario::work_limit_errors(sc, w);
   for (const auto& d : errors) std::cerr << (force ? "warning: " : "") << d.str() << "\n";
   if (!errors.empty() && force) std::cerr << "warning: --force: going ahead beyond the limits\n";
@@ -45,10 +43,11 @@ std::string estimate_text(const scenario::Scenario& sc, const scenario::WorkEsti
 int check(const std::string& file, bool force) {
   const auto sc = load_or_report(file);
   if (!sc) return kExitScenario;
-  if (!work_within_limits(*sc, force)) return kExitScenario;
+  const auto work = scenario::estimate_work(*sc, output::channel_list(sc->model).size());
+  if (!work_within_limits(*sc, work, force)) return kExitScenario;
   std::cout << file << ": ok: " << sc->model.segments.size() << " segments, " << sc->model.nv
             << " generalized speeds, " << sc->model.total_mass() << " kg, " << sc->duration << " s\n"
-            << estimate_text(*sc, scenario::estimate_work(*sc, output::channel_list(sc->model).size())) << "\n";
+            << estimate_text(*sc, work) << "\n";
   return kExitOk;
 }
 

@@ -121,7 +121,10 @@ int run(const RunArgs& a) {
   const auto loaded = load_or_report(a.file);
   if (!loaded) return kExitScenario;
   const scenario::Scenario& sc = *loaded;
-  if (!work_within_limits(sc, a.force)) return kExitScenario;  // before anything is written
+  const model::Model& m = sc.model;
+  const auto channels = output::channel_list(m);
+  if (!work_within_limits(sc, scenario::estimate_work(sc, channels.size()), a.force))
+    return kExitScenario;  // before anything is written
   const bool created_outdir = fs::create_directories(a.outdir);
   std::optional<io::DirectoryLock> lock;  // one run at a time in OUTDIR (io/files.hpp)
   try {
@@ -131,8 +134,6 @@ int run(const RunArgs& a) {
     return kExitUsage;
   }
   const StopOnSignal stop;  // SIGINT/SIGTERM stop the run at its next step; partial output is marked
-  const model::Model& m = sc.model;
-  const auto channels = output::channel_list(m);
   const std::string csv_path = (fs::path(a.outdir) / "channels.csv").string();
   output::CsvWriter csv(csv_path, channels);
   std::vector<double> row(channels.size());

@@ -103,7 +103,7 @@ std::string read_regular_file(const std::string& path, std::uintmax_t max_bytes)
   } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw FileError(path, std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw FileError(path, "is a directory, expected a file");
+  if (S_ISDIR(st.st_mode)) throw FileError(path, "is a directory, not a regular file");
   if (!S_ISREG(st.st_mode))
     throw FileError(path, "not a regular file (a device, FIFO or socket is never read)");
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)

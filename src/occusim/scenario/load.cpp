@@ -82,7 +82,7 @@ void check_max_step(Reader& r, const Field& at, double max_step) {
 // (work_estimate.hpp: 1e8 output values, unless --force) refuse far smaller runs before they start.
 void check_output_count(Reader& r, const Field& root, double duration, double rate) {
   constexpr double kMaxRepresentableCount = 9007199254740992.0;  // 2^53
-  const double count = std::floor(duration * rate + 1e-9) + 1.0;
+  const double count = sim::output_sample_count(duration, rate);
   if (count <= kMaxRepresentableCount) return;
   r.error(*r.optional(root, "duration"), fmt(duration) + " s at output.rate " + fmt(rate) + " Hz gives " +
                                             fmt(count) + " output samples, more than a count can hold (2^53)");

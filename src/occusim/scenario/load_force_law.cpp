@@ -65,8 +65,6 @@ bool read_friction(Reader& r, const Field& f, model::Friction& out) {
   return r.error_count() == errors;
 }
 
-bool is_channel_name(const std::string& s) { return is_valid_name(s); }  // scenario/names.hpp: the one rule
-
 std::string channel_name_error(const std::string& s) {
   return "\"" + s + "\" is not a valid name: " + std::string(kValidNameRule) + " (it becomes part of channel names)";
 }
@@ -74,7 +72,7 @@ std::string channel_name_error(const std::string& s) {
 std::optional<std::string> read_channel_name(Reader& r, const Field& f) {
   const auto s = r.string(f);
   if (!s) return std::nullopt;
-  if (is_channel_name(*s)) return s;
+  if (is_valid_name(*s)) return s;
   r.error(f, channel_name_error(*s));
   return std::nullopt;
 }

@@ -88,8 +88,8 @@ bool read_friction(Reader& r, const Field& f, model::Friction& out);
 // A name that becomes part of channel names ("belt.<name>.tension") and of file names: letters,
 // digits, '_', '-' (so no comma, quote, newline, slash, control character or dot).
 std::optional<std::string> read_channel_name(Reader& r, const Field& f);
-bool is_channel_name(const std::string& s);
-std::string channel_name_error(const std::string& s);  // the message for a name that is not one
+// The message for a name that breaks scenario/names.hpp's rule.
+std::string channel_name_error(const std::string& s);
 // A segment name -> index, with a "did you mean" error when unknown.
 std::optional<int> read_segment_ref(Reader& r, const Field& f, const model::Model& m);
 

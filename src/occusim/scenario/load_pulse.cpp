@@ -146,10 +146,8 @@ bool read_csv(Reader& r, const Field& ch, const Field& csv, const Field& pulse, 
   const auto col = r.required(ch, "column");
   if (!name || !col || !r.get(ch, "column", value_name)) return false;
   const std::filesystem::path path = std::filesystem::path(base_dir) / *name;  // an absolute *name wins
-  // A directory, FIFO or device (/dev/zero would be read forever) is no CSV file (io::read_regular_file).
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    return fail(r, csv, "CSV file \"" + *name + "\" is not a regular file (looked for " + path.string() + ")");
+  // A directory, FIFO or device (/dev/zero would be read forever) is no CSV file: io::read_regular_file
+  // refuses it, checked on the opened file.
   CsvFile f{"CSV file \"" + *name + "\"", {}};
   try {
     f.in.str(io::read_regular_file(path.string(), io::kMaxDataBytes));

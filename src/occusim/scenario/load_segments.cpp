@@ -4,6 +4,7 @@
 
 #include "occusim/math/rotations.hpp"
 #include "occusim/scenario/load_parts.hpp"
+#include "occusim/scenario/names.hpp"
 #include "occusim/math/units.hpp"
 
 namespace occusim::scenario::detail {
@@ -61,7 +62,7 @@ void read_name(Reader& r, const Field& f, const std::vector<SegmentSpec>& earlie
   s.seg.name = *name;
   s.defined_at = r.file() + ":" + std::to_string(f.mark.line + 1);
   if (name->empty()) r.error(f, "expected a non-empty segment name");
-  else if (!is_channel_name(*name)) r.error(f, channel_name_error(*name));  // kept: references still resolve
+  else if (!is_valid_name(*name)) r.error(f, channel_name_error(*name));  // kept: references still resolve
   if (*name == "vehicle") r.error(f, "the name \"vehicle\" is reserved for the vehicle; choose another");
   for (const SegmentSpec& e : earlier) {
     if (e.seg.name != *name || name->empty()) continue;
@@ -129,7 +130,7 @@ bool read_joint(Reader& r, const Field& f, SegmentSpec& s) {
   if (!r.expect_map(f)) return false;
   r.check_keys(f, {"type", "name", "parent_point", "child_point", "axis", "axis2"});
   s.seg.joint_name = s.seg.name + "_joint";
-  if (r.get(f, "name", s.seg.joint_name) && !is_channel_name(s.seg.joint_name))
+  if (r.get(f, "name", s.seg.joint_name) && !is_valid_name(s.seg.joint_name))
     r.error(*r.optional(f, "name"), channel_name_error(s.seg.joint_name));  // kept, as a segment's name
   r.get(f, "parent_point", s.parent_point);
   Vec3 child_point = Vec3::Zero();

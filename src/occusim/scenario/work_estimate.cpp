@@ -1,5 +1,7 @@
 #include "occusim/scenario/work_estimate.hpp"
 
+#include "occusim/sim/run.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -94,7 +96,7 @@ WorkEstimate estimate_work(const Scenario& sc, std::size_t columns) {
   const double h = step_of(sc);
   w.steps = std::ceil(sc.duration / h - 1e-9) + breakpoints_inside(sc);
   w.settle_steps = settle_phases(sc) * std::ceil(sc.settle.duration / h - 1e-9);
-  w.rows = std::floor(sc.duration * sc.output.rate + 1e-9) + 1.0;
+  w.rows = sim::output_sample_count(sc.duration, sc.output.rate);
   w.columns = static_cast<double>(columns);
   w.values = w.rows * w.columns;
   w.output_bytes = w.values * kCsvBytesPerValue;

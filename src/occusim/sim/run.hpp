@@ -3,6 +3,7 @@
 // with dense output; either steps exactly to the pulse breakpoints instead of through them.
 #pragma once
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct Result {
   std::vector<std::string> warnings;
   bool completed() const { return outcome == Outcome::Completed; }
 };
+
+// The number of output samples of a run: the grid is i / rate, i = 0..N-1, N = floor(duration *
+// rate) + 1 (1e-9 slack for rounding). A double, so that a caller can range-check it before it
+// becomes an integer (the loader does: scenario/load.cpp).
+inline double output_sample_count(double duration, double rate) { return std::floor(duration * rate + 1e-9) + 1.0; }
 
 // Called at each output time with the state and its Data (forward dynamics and accelerations
 // evaluated), in time order. An observer whose sample is not finite throws NonFiniteSample before

@@ -76,10 +76,8 @@ struct System {
   }
 };
 
-// Output grid i / rate, i = 0..N-1, N = floor(duration * rate) + 1 (1e-9 slack for rounding).
-inline long output_count(const Options& o) {
-  return static_cast<long>(std::floor(o.duration * o.output_rate + 1e-9)) + 1;
-}
+// Output grid i / rate, i = 0..N-1 (output_sample_count, run.hpp; range-checked by the loader).
+inline long output_count(const Options& o) { return static_cast<long>(output_sample_count(o.duration, o.output_rate)); }
 inline double output_time(const Options& o, long i) { return static_cast<double>(i) / o.output_rate; }
 
 // Ends of the integration intervals: the pulse breakpoints inside (0, duration), then duration.
