@@ -2,7 +2,7 @@
 // scenario that loads is cut to its first 20 ms (and 20 ms of settling) and, if its estimated work
 // is then small (scenario::estimate_work), settled and run in memory, every output sample computed (output::sample) and recorded for the injury
 // criteria, as `occusim run` does, only without files. Any outcome is fine (complete, numerical
-// failure, a BeltFitError); a crash, a sanitizer report or a hang is a finding. Mutated force
+// failure, a belt that does not fit the settled occupant); a crash, a sanitizer report or a hang is a finding. Mutated force
 // laws, tables, NaN angles and absurd geometry reach the force elements this way, not only the
 // loader. CSV pulse paths resolve against tests/data/scenarios.
 #include <algorithm>
@@ -41,7 +41,7 @@ void run_in_memory(occusim::scenario::Scenario sc) {
   if (w.steps + w.settle_steps > kFuzzMaxSteps || w.values > kFuzzMaxValues) return;
   os::sim::Options opt = os::scenario::run_options(sc);
   os::sim::SettleResult settled = os::sim::settle(sc.model, opt, os::scenario::settle_options(sc));
-  if (!settled.run.completed()) return;
+  if (!settled.run.completed() || !settled.fit_problems.empty()) return;  // `occusim run` stops there too
   std::vector<double> row(channels.size());
   os::output::InjuryRecorder injury(channels, os::output::injury_channel_map(sc.model, sc.injury));
   const os::model::Model& fitted = settled.model;
@@ -60,8 +60,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     run_in_memory(occusim::scenario::load_string(text, "fuzz.yaml", OCCUSIM_FUZZ_CSV_DIR));
   } catch (const occusim::scenario::ScenarioError&) {
     // the expected outcome for bad input
-  } catch (const occusim::forces::BeltFitError&) {
-    // a pretensioner longer than the settled belt: a scenario error of `occusim run` (exit 2)
   }
   return 0;
 }

@@ -94,24 +94,14 @@ int report_settle_failure(const RunArgs& a, const scenario::Scenario& sc, sim::R
   return incomplete_exit_code(fail);
 }
 
-std::string metres(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", v);
-  return buf;
-}
-
-// Settles the occupant; a belt that, fitted on the settled occupant, is too short for its
-// pretensioner is an error of the scenario (exit 2, reported at the pretensioner's `length`).
+// Settles the occupant; what cannot be fitted on the settled occupant (a belt its pretensioner
+// would retract completely) is an error of the scenario (exit 2), reported at its key.
 std::optional<sim::SettleResult> settle_or_report(const scenario::Scenario& sc, const sim::Options& opt) {
-  try {
-    return sim::settle(sc.model, opt, scenario::settle_options(sc));
-  } catch (const forces::BeltFitError& e) {
-    scenario::Diagnostic d = sc.pretensioner_sites.at(e.belt);
-    if (d.file.empty()) d = {sc.file, 0, 0, "belts[" + std::to_string(e.belt) + "]", ""};
-    d.message = "retracts " + metres(e.retraction) + " m of webbing, but belt \"" + sc.model.belts[e.belt].name +
-                "\", fitted on the settled occupant (settle.fit_belts), is only " + metres(e.reference_length) +
-                " m long (unstretched): give a shorter length, or settle.fit_belts: false to fit the belt on "
-                "the initial posture";
+  sim::SettleResult settled = sim::settle(sc.model, opt, scenario::settle_options(sc));
+  if (settled.fit_problems.empty()) return settled;
+  for (const forces::FitProblem& p : settled.fit_problems) {
+    scenario::Diagnostic d = scenario::site(sc, p.key);
+    d.message = p.message;
     std::cerr << d.str() << "\n";
   }
   return std::nullopt;

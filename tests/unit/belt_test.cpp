@@ -12,6 +12,7 @@
 #include "occusim/dynamics/forward_dynamics.hpp"
 #include "occusim/dynamics/kinematics.hpp"
 #include "occusim/forces/belt.hpp"
+#include "occusim/setup/fit_elements.hpp"
 #include "occusim/scenario/scenario.hpp"
 
 namespace occusim {
@@ -26,7 +27,7 @@ BeltPoint vehicle_point(const Vec3& p) { return {-1, p, ""}; }
 BeltPoint body_point(int k, const Vec3& p, const std::string& name = "") { return {k, p, name}; }
 
 void finish(model::Model& m) {
-  forces::set_reference_lengths(m);
+  EXPECT_TRUE(setup::fit_elements(m).empty());
   model::finalize_elements(m);
 }
 
@@ -90,8 +91,8 @@ TEST(Belt, SlackAndPretensionSetTheReferenceLength) {
       const model::Model m = straight_belt(0.0, P, table);
       model::Data d(m);
       evaluate_belts(m, model::initial_state(m), d);
-      EXPECT_NEAR(d.element_out[m.belts[0].channel_offset], P, 1e-9 * P);  // the initial tension is P
-      EXPECT_DOUBLE_EQ(d.element_out[m.belts[0].channel_offset + 1], 0.8);   // length channel
+      EXPECT_NEAR(d.element_out[m.belts[0].channels.tension], P, 1e-9 * P);  // the initial tension is P
+      EXPECT_DOUBLE_EQ(d.element_out[m.belts[0].channels.length], 0.8);   // length channel
     }
   }
 }
@@ -155,7 +156,7 @@ TEST(Belt, ForceIsMinusGradientOfElasticEnergy) {
     const double h = 1e-6;
     const Mat3 R_VI = d.vehicle.R_IV.transpose();
     // Point by point: the channel force (vehicle axes) against -dU/dp_i.
-    int channel = b.channel_offset + b.points_channel;
+    int channel = b.channels.points;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!b.points[i].on_body()) continue;
       Vec3 grad;
@@ -189,10 +190,10 @@ TEST(Belt, ForceIsMinusGradientOfElasticEnergy) {
       EXPECT_LT((d.seg[k].M + dU_dtheta).norm(), 1e-6 * dU_dtheta.norm()) << "segment " << k;
     }
     // One tension in every part (frictionless slip), equal to the belt's.
-    const double T = d.element_out[b.channel_offset];
+    const double T = d.element_out[b.channels.tension];
     EXPECT_GT(T, 0.0);
-    EXPECT_EQ(d.element_out[b.channel_offset + b.parts_channel], T);
-    EXPECT_EQ(d.element_out[b.channel_offset + b.parts_channel + 2], T);
+    EXPECT_EQ(d.element_out[b.channels.parts], T);
+    EXPECT_EQ(d.element_out[b.channels.parts + 2], T);
   }
 }
 
@@ -209,7 +210,7 @@ TEST(Belt, CollinearIntermediatePointFeelsNoForce) {
   finish(m);
   model::Data d(m);
   evaluate_belts(m, model::initial_state(m), d);
-  EXPECT_NEAR(d.element_out[m.belts[0].channel_offset], 300.0, 1e-9);
+  EXPECT_NEAR(d.element_out[m.belts[0].channels.tension], 300.0, 1e-9);
   EXPECT_LT(d.seg[0].F.norm(), 1e-9);  // T (u_prev + u_next) = T (-x + x) = 0
 }
 
@@ -248,7 +249,7 @@ TEST(Belt, DampingActsOnTheStrainRate) {
   evaluate_belts(m, s, d);
   const double e = (L - b.reference_length) / b.reference_length;
   ASSERT_GT(std::abs(L_dot), 0.1);
-  EXPECT_NEAR(d.element_out[b.channel_offset], b.stiffness * e + b.damping * L_dot / b.reference_length, 1e-6);
+  EXPECT_NEAR(d.element_out[b.channels.tension], b.stiffness * e + b.damping * L_dot / b.reference_length, 1e-6);
 }
 
 // A bead (free body) hanging under gravity on a belt between anchors A and B at different heights.
@@ -279,10 +280,10 @@ TEST(Belt, BeadOnFrictionlessBeltRestsAtEqualAngles) {
   const model::State s = model::initial_state(m);
   ASSERT_TRUE(dynamics::forward_dynamics(m, s, d));
   EXPECT_LT(d.udot.head<3>().norm(), 1e-9 * g);  // at rest: no acceleration
-  const double* out = d.element_out.data() + m.belts[0].channel_offset;
+  const double* out = d.element_out.data() + m.belts[0].channels.parts;
   EXPECT_NEAR(out[0], k * (L - L0) / L0, 1e-9 * k);
-  EXPECT_NEAR(out[m.belts[0].parts_channel + 1], l1, 1e-12);
-  EXPECT_NEAR(out[m.belts[0].parts_channel + 3], L - l1, 1e-12);
+  EXPECT_NEAR(out[1], l1, 1e-12);
+  EXPECT_NEAR(out[3], L - l1, 1e-12);
   // The same bead 1 cm to the side is pushed back towards the equal-angle point.
   model::Model moved = m;
   moved.segments[0].q0[0] += 0.01;
@@ -462,8 +463,8 @@ TEST(Belt, Belted50thScenarioGeometry) {
   model::Data d(m);
   const model::State s = model::initial_state(m);
   evaluate_belts(m, s, d);
-  EXPECT_EQ(d.element_out[b.channel_offset], 0.0);                 // tension
-  EXPECT_NEAR(d.element_out[b.channel_offset + 2], 0.0, 1e-15);   // strain: just taut
+  EXPECT_EQ(d.element_out[b.channels.tension], 0.0);                 // tension
+  EXPECT_NEAR(d.element_out[b.channels.strain], 0.0, 1e-15);   // strain: just taut
   const Vec3 H = 0.5 * (d.seg[m.find_segment("thigh_left")].p_IO + d.seg[m.find_segment("thigh_right")].p_IO);
   const auto point = [&](const std::string& name) {
     for (const BeltPoint& pt : b.points)

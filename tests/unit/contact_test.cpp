@@ -88,7 +88,7 @@ TEST(Contact, PlaneNormalForceAndMomentHandValues) {
   const Vec3 v(0.5, -0.2, 1.0), w_K(0.3, -2.0, 1.0);
   model::Model m = bodies({free_body("b", Vec3::Zero(), q, v, w_K)});
   const double k = 1e5, c = 200.0;
-  m.planes = {floor_plane(0.13, {plane_segment(0, {0.1, 0.08, 0.15}, k, c)})};
+  m.contacts.planes = {floor_plane(0.13, {plane_segment(0, {0.1, 0.08, 0.15}, k, c)})};
   model::finalize_elements(m);
   const model::State s = model::initial_state(m);
   model::Data d(m);
@@ -102,7 +102,7 @@ TEST(Contact, PlaneNormalForceAndMomentHandValues) {
   ASSERT_GT(N, 0.0);
   EXPECT_TRUE(d.seg[0].F.isApprox(Vec3(0, 0, -N), 1e-11)) << d.seg[0].F.transpose();
   EXPECT_TRUE(d.seg[0].M.isApprox(p_c.cross(Vec3(0, 0, -N)), 1e-10)) << d.seg[0].M.transpose();
-  const int o = m.planes[0].channel_offset;
+  const int o = m.contacts.planes[0].channel_offset;
   EXPECT_NEAR(d.element_out[o + 0], 0.0, 1e-12);  // plane.floor.force.veh.x
   EXPECT_NEAR(d.element_out[o + 2], -N, 1e-9);    // plane.floor.force.veh.z
   EXPECT_NEAR(d.element_out[o + 3], depth, 1e-13);
@@ -119,7 +119,7 @@ TEST(Contact, FrictionOpposesSlidingRelativeToTheMovingPlane) {
   plane.intrusion.x = {0.0, 1.0};
   plane.intrusion.y = {0.0, 2.0};
   plane.intrusion_dir_V = Vec3::UnitX();
-  m.planes = {plane};
+  m.contacts.planes = {plane};
   model::finalize_elements(m);
   model::State s = model::initial_state(m);
   s.t = 0.5;
@@ -127,9 +127,9 @@ TEST(Contact, FrictionOpposesSlidingRelativeToTheMovingPlane) {
   evaluate_elements(m, s, d);
   EXPECT_TRUE(d.seg[0].F.isApprox(Vec3(40, 0, -100), 1e-12)) << d.seg[0].F.transpose();
   EXPECT_TRUE(d.seg[0].M.isApprox(Vec3(0, 3.6, 0), 1e-12)) << d.seg[0].M.transpose();
-  EXPECT_NEAR(d.element_out[m.planes[0].segments[0].channel_offset + 2], 40.0, 1e-12);
+  EXPECT_NEAR(d.element_out[m.contacts.planes[0].segments[0].channel_offset + 2], 40.0, 1e-12);
   // Below v_slip (0.01 m/s) the friction is linear in the sliding speed: 0.004 m/s -> 0.4 of 40 N.
-  m.planes[0].intrusion.y = {0.0, 0.004};
+  m.contacts.planes[0].intrusion.y = {0.0, 0.004};
   evaluate_elements(m, s, d);
   EXPECT_NEAR(d.seg[0].F.x(), 16.0, 1e-10);
 }
@@ -144,12 +144,12 @@ TEST(Contact, BoundedPlaneActsOnlyInsideItsRectangle) {
   plane.axis_v_V = plane.normal_V.cross(plane.axis_u_V);
   plane.half_u = 0.2;
   plane.half_v = 0.1;
-  m.planes = {plane};
+  m.contacts.planes = {plane};
   model::finalize_elements(m);
   const model::State s = model::initial_state(m);
   model::Data d(m);
   const auto force_with_centre = [&](const Vec3& centre) {
-    m.planes[0].centre_V = centre;
+    m.contacts.planes[0].centre_V = centre;
     evaluate_elements(m, s, d);
     return d.seg[0].F.z();
   };
@@ -160,7 +160,7 @@ TEST(Contact, BoundedPlaneActsOnlyInsideItsRectangle) {
   EXPECT_NEAR(force_with_centre({0.0, 0.09, 0.09}), -100.0, 1e-9);
   EXPECT_EQ(force_with_centre({0.0, 0.11, 0.09}), 0.0);
   EXPECT_EQ(force_with_centre({0.0, -0.11, 0.09}), 0.0);
-  EXPECT_EQ(d.element_out[m.planes[0].segments[0].channel_offset + 1], 0.0);
+  EXPECT_EQ(d.element_out[m.contacts.planes[0].segments[0].channel_offset + 1], 0.0);
 }
 
 TEST(Contact, HysteresisStateAndUnloadingForce) {
@@ -168,10 +168,10 @@ TEST(Contact, HysteresisStateAndUnloadingForce) {
   model::Model m = bodies({free_body("b", Vec3::Zero(), Quat::Identity(), Vec3(0, 0, 0.3))});
   auto ps = plane_segment(0, Vec3::Constant(0.1), 1e4);
   ps.law.permanent_fraction = 0.5;
-  m.planes = {floor_plane(0.09, {ps})};
+  m.contacts.planes = {floor_plane(0.09, {ps})};
   model::finalize_elements(m);
   ASSERT_EQ(m.nw, 1);
-  const int w = m.planes[0].segments[0].state;
+  const int w = m.contacts.planes[0].segments[0].state;
   model::State s = model::initial_state(m);
   model::Data d(m);
   s.w[w] = 0.005;  // loading past d_max: d_max follows the depth (rate 0.3 m/s), F = k d = 100 N
@@ -182,7 +182,7 @@ TEST(Contact, HysteresisStateAndUnloadingForce) {
   evaluate_elements(m, s, d);
   EXPECT_EQ(d.wdot[w], 0.0);
   EXPECT_NEAR(d.seg[0].F.z(), 0.0, 1e-9);
-  m.planes[0].point_V.z() = 0.085;  // d = 0.015: F = 200 * 0.005 / 0.01 = 100 N
+  m.contacts.planes[0].point_V.z() = 0.085;  // d = 0.015: F = 200 * 0.005 / 0.01 = 100 N
   evaluate_elements(m, s, d);
   EXPECT_NEAR(d.seg[0].F.z(), -100.0, 1e-9);
 }
@@ -203,7 +203,7 @@ model::Model random_pair(std::mt19937& rng) {
   c.law.stiffness = 5e4;
   c.law.damping = 300;
   c.friction.mu = 0.5;
-  m.contact_pairs = {c};
+  m.contacts.pairs = {c};
   model::finalize_elements(m);
   return m;
 }
@@ -215,7 +215,7 @@ TEST(Contact, PairLoadsObeyNewtonsThirdLawAndDissipate) {
     const model::State s = model::initial_state(m);
     model::Data d(m);
     evaluate_elements(m, s, d);
-    const int o = m.contact_pairs[0].channel_offset;
+    const int o = m.contacts.pairs[0].channel_offset;
     ASSERT_GT(d.element_out[o], 0.0) << "the pair must overlap";
     const auto& a = d.seg[0];
     const auto& b = d.seg[1];
@@ -261,13 +261,13 @@ TEST(Contact, ApplyAllocatesNothing) {
   plane.bounded = true;
   plane.axis_u_V = Vec3::UnitX(), plane.axis_v_V = -Vec3::UnitY();
   plane.half_u = plane.half_v = 1.0;
-  m.planes = {plane};
+  m.contacts.planes = {plane};
   model::finalize_elements(m);
   const model::State s = model::initial_state(m);
   model::Data d(m);
   evaluate_elements(m, s, d);
-  ASSERT_GT(d.element_out[m.planes[0].segments[0].channel_offset], 0.0);
-  ASSERT_GT(d.element_out[m.contact_pairs[0].channel_offset], 0.0);
+  ASSERT_GT(d.element_out[m.contacts.planes[0].segments[0].channel_offset], 0.0);
+  ASSERT_GT(d.element_out[m.contacts.pairs[0].channel_offset], 0.0);
   test::AllocationScope scope;
   forces::apply_elements(m, s, d);
   EXPECT_EQ(scope.count(), 0u);
@@ -284,8 +284,8 @@ TEST(Contact, ChannelsStatesAndBreakpoints) {
   c.name = "ab";
   c.segment[0] = 0, c.segment[1] = 1;
   c.law.permanent_fraction = 0.1;
-  m.planes = {plane};
-  m.contact_pairs = {c};
+  m.contacts.planes = {plane};
+  m.contacts.pairs = {c};
   model::finalize_elements(m);
   model::finalize_elements(m);  // idempotent
   std::vector<std::string> names;
@@ -297,11 +297,11 @@ TEST(Contact, ChannelsStatesAndBreakpoints) {
       "contact.ab.penetration [m]", "contact.ab.normal_force [N]", "contact.ab.friction_force [N]"};
   EXPECT_EQ(names, expected);
   EXPECT_EQ(m.nw, 2);
-  EXPECT_EQ(m.planes[0].segments[0].state, -1);
-  EXPECT_EQ(m.planes[0].segments[1].state, 0);
-  EXPECT_EQ(m.contact_pairs[0].state, 1);
+  EXPECT_EQ(m.contacts.planes[0].segments[0].state, -1);
+  EXPECT_EQ(m.contacts.planes[0].segments[1].state, 0);
+  EXPECT_EQ(m.contacts.pairs[0].state, 1);
   EXPECT_EQ(m.breakpoints, (std::vector<double>{0.0, 0.02, 0.05}));
-  m.planes[0].segments[0].segment = 7;
+  m.contacts.planes[0].segments[0].segment = 7;
   EXPECT_THROW(model::finalize_elements(m), std::invalid_argument);
 }
 
@@ -336,8 +336,8 @@ contacts:
 )";
   const auto sc = scenario::load_string(yaml, "inline.yaml");
   const model::Model& m = sc.model;
-  ASSERT_EQ(m.planes.size(), 2u);
-  const auto& dash = m.planes[0];
+  ASSERT_EQ(m.contacts.planes.size(), 2u);
+  const auto& dash = m.contacts.planes[0];
   EXPECT_EQ(dash.name, "dash");
   EXPECT_EQ(dash.normal_V, Vec3(-1, 0, 0));
   ASSERT_TRUE(dash.bounded);
@@ -360,15 +360,15 @@ contacts:
   // Thigh: frustum length 0.432, top (0.085, 0.085), bottom (0.06, 0.06) -> (0.085, 0.085, 0.216).
   EXPECT_TRUE(dash.segments[0].ellipsoid.semi_axes.isApprox(Vec3(0.085, 0.085, 0.216)));
   // Floor: every segment (all twelve have shapes), the head and neck with their overrides.
-  const auto& floor = m.planes[1];
+  const auto& floor = m.contacts.planes[1];
   ASSERT_EQ(floor.segments.size(), m.segments.size());
   const int head = m.find_segment("head"), neck = m.find_segment("neck");
   EXPECT_EQ(floor.segments[head].ellipsoid.semi_axes, Vec3(0.1, 0.08, 0.12));
   EXPECT_EQ(floor.segments[neck].ellipsoid.centre_K, Vec3(0.01, 0, 0));
   EXPECT_EQ(floor.segments[0].ellipsoid.semi_axes, Vec3(0.1199, 0.1763, 0.2195 / 2));  // pelvis
   EXPECT_EQ(floor.segments[3].law.table.y.back(), 20000.0);
-  ASSERT_EQ(m.contact_pairs.size(), 1u);
-  const auto& pair = m.contact_pairs[0];
+  ASSERT_EQ(m.contacts.pairs.size(), 1u);
+  const auto& pair = m.contacts.pairs[0];
   EXPECT_EQ(pair.segment[0], head);
   EXPECT_EQ(pair.segment[1], m.find_segment("upper_torso"));
   EXPECT_EQ(pair.ellipsoid[0].semi_axes, Vec3(0.1, 0.08, 0.12));
@@ -391,9 +391,9 @@ contacts:
   - {name: arm_torso, segments: [upper_arm_left, upper_torso], law: {stiffness: 1e5}}
 )";
   const auto sc = scenario::load_string(yaml, "inline.yaml");
-  ASSERT_EQ(sc.model.contact_pairs.size(), 2u);
-  EXPECT_EQ(sc.model.contact_pairs[1].name, "arm_torso");
-  EXPECT_EQ(sc.model.contact_pairs[0].law.damping, 100.0);
+  ASSERT_EQ(sc.model.contacts.pairs.size(), 2u);
+  EXPECT_EQ(sc.model.contacts.pairs[1].name, "arm_torso");
+  EXPECT_EQ(sc.model.contacts.pairs[0].law.damping, 100.0);
 }
 
 // "path: message" of every diagnostic of the built-in occupant with `yaml` appended.

@@ -313,8 +313,8 @@ planes:
 )", "axis.yaml");
   const double h = std::sqrt(0.5);
   expect_vec(sc.model.segments[1].axis1, {h, h, 0});
-  ASSERT_EQ(sc.model.planes.size(), 1u);
-  expect_vec(sc.model.planes[0].normal_V, {0, -h, -h});
+  ASSERT_EQ(sc.model.contacts.planes.size(), 1u);
+  expect_vec(sc.model.contacts.planes[0].normal_V, {0, -h, -h});
 }
 
 // n boxes named s0 .. s(n-1) on the vehicle, each `extra` appended to the item's map.

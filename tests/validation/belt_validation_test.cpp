@@ -11,6 +11,7 @@
 #include "../support/small_models.hpp"
 #include "occusim/dynamics/kinematics.hpp"
 #include "occusim/forces/belt.hpp"
+#include "occusim/setup/fit_elements.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 #include "occusim/math/units.hpp"
@@ -38,7 +39,7 @@ model::Model body_on_belts(double mass, const Vec3& p0, const Vec3& v0, std::vec
   m.gravity_I.setZero();
   m = model::build(m);
   m.belts = std::move(belts);
-  forces::set_reference_lengths(m);
+  EXPECT_TRUE(setup::fit_elements(m).empty());
   model::finalize_elements(m);
   return m;
 }
@@ -55,8 +56,9 @@ std::vector<BeltSample> run(const model::Model& m, const sim::Options& o) {
   std::vector<BeltSample> out;
   const model::Belt& b = m.belts[0];
   const auto r = sim::run(m, o, [&](const model::State& s, const model::Data& d) {
-    const double* c = d.element_out.data() + b.channel_offset;
-    out.push_back({s.t, c[0], c[2], b.payout_channel >= 0 ? c[b.payout_channel] : 0.0, d.seg[0].p_IG, d.seg[0].v_IG});
+    const auto& c = b.channels;
+    const auto& v = d.element_out;
+    out.push_back({s.t, v[c.tension], v[c.strain], c.payout >= 0 ? v[c.payout] : 0.0, d.seg[0].p_IG, d.seg[0].v_IG});
   });
   EXPECT_TRUE(r.completed()) << r.message;
   return out;
@@ -178,7 +180,7 @@ TEST(BeltPhysics, EnergyIsConservedWithAnElasticBelt) {
   b.stiffness = 2.0e4;
   b.pretension = 200.0;
   m.belts.push_back(b);
-  forces::set_reference_lengths(m);
+  EXPECT_TRUE(setup::fit_elements(m).empty());
   model::finalize_elements(m);
   std::vector<double> energy;
   double scale = 0.0, most = 0.0;
@@ -186,7 +188,7 @@ TEST(BeltPhysics, EnergyIsConservedWithAnElasticBelt) {
     const double T = dynamics::kinetic_energy(m, d);
     energy.push_back(T + dynamics::potential_energy(m, d) + belt_energy(m.belts[0], d));
     scale = std::max(scale, T);
-    most = std::max(most, d.element_out[m.belts[0].channel_offset]);
+    most = std::max(most, d.element_out[m.belts[0].channels.tension]);
   });
   ASSERT_TRUE(r.completed()) << r.message;
   ASSERT_GT(scale, 5.0);       // it really moves
@@ -272,7 +274,7 @@ TEST(BeltPhysics, Belted50thOnTheSledIsHeldBack) {
   o.output_rate = 1000.0;
   double peak = 0.0, first = -1.0, x0 = 0.0, excursion = 0.0;
   const auto r = sim::run(m, o, [&](const model::State& s, const model::Data& d) {
-    const double T = d.element_out[b.channel_offset];
+    const double T = d.element_out[b.channels.tension];
     if (first < 0.0) first = T, x0 = mass_centre_x(m, d);
     EXPECT_GE(T, 0.0) << "t = " << s.t;
     peak = std::max(peak, T);

@@ -58,7 +58,7 @@ double rebound_velocity(double k, double c, double permanent_fraction, double* d
   model::Model m = model::build(spec);
   auto ps = plane_segment(0, Vec3::Constant(0.05), k, c);
   ps.law.permanent_fraction = permanent_fraction;
-  m.planes = {plane("floor", Vec3(0, 0, 0.1), -Vec3::UnitZ(), {ps})};
+  m.contacts.planes = {plane("floor", Vec3(0, 0, 0.1), -Vec3::UnitZ(), {ps})};
   model::finalize_elements(m);
   double v_end = 0.0;
   const auto r = sim::run(m, contact_options(0.08), [&](const model::State& s, const model::Data& d) {
@@ -130,7 +130,7 @@ TEST(ContactValidation, PlaneMovingAtConstantSpeedHitsABodyAtRest) {
   p.intrusion.x = {0.0, 1.0};
   p.intrusion.y = {0.0, V};  // along the normal (+z): toward the ball
   p.intrusion_dir_V = p.normal_V;
-  m.planes = {p};
+  m.contacts.planes = {p};
   model::finalize_elements(m);
   double v_end = 0.0;
   const auto r =
@@ -155,7 +155,7 @@ TEST(ContactValidation, RisingFloorCarriesABodyRestingOnIt) {
   p.intrusion.x = {0.0, 0.1, 0.3};
   p.intrusion.y = {0.0, 0.0, 0.05};
   p.intrusion_dir_V = p.normal_V;  // toward the occupant: up
-  m.planes = {p};
+  m.contacts.planes = {p};
   model::finalize_elements(m);
   ASSERT_EQ(m.breakpoints, (std::vector<double>{0.0, 0.1, 0.3}));
   std::vector<std::pair<double, double>> z;  // (t, z_G)
@@ -186,7 +186,7 @@ TEST(ContactValidation, DashHoldsABodyInADeceleratingVehicle) {
   spec.segments = {ball("ball", mass, Vec3(0.05, 0, 0), Vec3::Zero())};
   model::Model m = model::build(spec);
   const double c_critical = 2 * std::sqrt(k * mass);
-  m.planes = {plane("dash", Vec3(0.1, 0, 0), -Vec3::UnitX(),
+  m.contacts.planes = {plane("dash", Vec3(0.1, 0, 0), -Vec3::UnitX(),
                     {plane_segment(0, Vec3::Constant(0.05), k, c_critical)})};
   model::finalize_elements(m);
   const int fx = element_channel(m, "plane.dash.force.veh.x"), pen = element_channel(m, "plane.dash.ball.penetration");
@@ -211,7 +211,7 @@ std::vector<double> tumbling_energy(double c, double mu, double* scale) {
                         Quat(Eigen::AngleAxisd(0.6, Vec3(1, 2, 0).normalized())), Vec3(4, -6, 9))};
   model::Model m = model::build(spec);
   const Vec3 n = Vec3(0.3, 0.1, -1).normalized();
-  m.planes = {plane("floor", Vec3(0, 0, 0.2), n, {plane_segment(0, Vec3(0.1, 0.07, 0.05), k, c, mu)})};
+  m.contacts.planes = {plane("floor", Vec3(0, 0, 0.2), n, {plane_segment(0, Vec3(0.1, 0.07, 0.05), k, c, mu)})};
   model::finalize_elements(m);
   const int pen = element_channel(m, "plane.floor.egg.penetration");
   std::vector<double> energy;
@@ -246,13 +246,13 @@ double panel_crossing_energy_error(double edge_width, double* W_full) {
   spec.gravity_I.setZero();
   spec.segments = {ball("ball", 2.0, Vec3(-0.2, 0.01, 0.1 - R + depth), Vec3(1.0, 0.0, 0.0))};
   model::Model m = model::build(spec);
-  m.planes = {plane("panel", Vec3(0, 0, 0.1), -Vec3::UnitZ(), {plane_segment(0, Vec3::Constant(R), k)})};
-  m.planes[0].bounded = true;
-  m.planes[0].axis_u_V = Vec3::UnitX();
-  m.planes[0].axis_v_V = -Vec3::UnitY();
-  m.planes[0].half_u = half;
-  m.planes[0].half_v = half;
-  m.planes[0].edge_width = edge_width;
+  m.contacts.planes = {plane("panel", Vec3(0, 0, 0.1), -Vec3::UnitZ(), {plane_segment(0, Vec3::Constant(R), k)})};
+  m.contacts.planes[0].bounded = true;
+  m.contacts.planes[0].axis_u_V = Vec3::UnitX();
+  m.contacts.planes[0].axis_v_V = -Vec3::UnitY();
+  m.contacts.planes[0].half_u = half;
+  m.contacts.planes[0].half_v = half;
+  m.contacts.planes[0].edge_width = edge_width;
   model::finalize_elements(m);
   const int pen = element_channel(m, "plane.panel.ball.penetration");
   const auto coverage = [&](double x) {
@@ -313,7 +313,7 @@ void collide(double c, double mu, bool elastic_energy_check) {
   pair.law.stiffness = k;
   pair.law.damping = c;
   pair.friction.mu = mu;
-  m.contact_pairs = {pair};
+  m.contacts.pairs = {pair};
   model::finalize_elements(m);
   const int pen = element_channel(m, "contact.ab.penetration");
   std::vector<Momentum> h;

@@ -135,7 +135,7 @@ void external_loads(const model::Model& m, const model::State& s, model::Data& e
   forces::apply_gravity(m, e);
   forces::apply_seat(m, s, e);
   forces::apply_belts(m, s, e);
-  forces::apply_planes(m, s, e);
+  forces::apply_contacts(m, s, e);
 }
 
 // The load of the parent on segment k at O_k, inertial axes, from the channels.

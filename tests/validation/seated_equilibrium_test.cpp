@@ -7,6 +7,7 @@
 #include "occusim/dynamics/forward_dynamics.hpp"
 #include "occusim/dynamics/kinematics.hpp"
 #include "occusim/forces/belt.hpp"
+#include "occusim/setup/fit_elements.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/settle.hpp"
 
@@ -130,7 +131,7 @@ model::Model sled_occupant(double shoulder_pretension) {
   model::Model m = sc.model;
   m.belts[0].pretension = shoulder_pretension;
   m.belts[0].slack = 0.0;
-  forces::set_reference_lengths(m);
+  EXPECT_TRUE(setup::fit_elements(m).empty());
   return m;
 }
 
@@ -161,7 +162,7 @@ TEST(SeatedEquilibrium, BeltsFittedAfterSettlingHoldTheOccupantInEquilibrium) {
   const double weight = still.total_mass() * still.gravity_I.z();
   Vec3 support = Vec3::Zero();
   double max_speed = 0.0, shoulder_t = 0.0, lap_strain = 1.0;
-  const int shoulder_tension = still.belts[0].channel_offset, lap_strain_col = still.belts[1].channel_offset + 2;
+  const int shoulder_tension = still.belts[0].channels.tension, lap_strain_col = still.belts[1].channels.strain;
   const auto r = sim::run(still, st.state, settle_integrator(), [&](const model::State& s, const model::Data& d) {
     support = sum_of(seat, d) + sum_of(belts, d);
     max_speed = std::max(max_speed, s.u.cwiseAbs().maxCoeff());

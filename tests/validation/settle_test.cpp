@@ -54,23 +54,23 @@ TEST(Settle, NoSettlingKeepsTheGivenPosture) {
 }
 
 // A belt fitted on the settled occupant that its pretensioner would retract completely: settle
-// throws BeltFitError with the settled length, which is the analytic rest position's: 0.4 m of
+// reports it at the pretensioner's key, with the belt fitted to the settled length, which is the
+// analytic rest position's: 0.4 m of
 // strap at t = 0, less the 5 mm drop and the floor's static deflection m g / k
 // (tests/data/scenarios/pretensioner_too_long_after_settling.yaml).
 TEST(Settle, PretensionerLongerThanTheSettledBeltIsReportedWithItsLength) {
   const auto sc = scenario::load_file(std::string(OCCUSIM_SOURCE_DIR) +
                                       "/tests/data/scenarios/pretensioner_too_long_after_settling.yaml");
-  ASSERT_EQ(sc.pretensioner_sites.size(), 1u);
-  EXPECT_EQ(sc.pretensioner_sites[0].line, 30);
-  EXPECT_EQ(sc.pretensioner_sites[0].path, "belts[0].pretensioner.length");
-  try {
-    sim::settle(sc.model, scenario::run_options(sc), scenario::settle_options(sc));
-    FAIL() << "settle fitted a belt shorter than its pretensioner";
-  } catch (const forces::BeltFitError& e) {
-    EXPECT_EQ(e.belt, 0u);
-    EXPECT_NEAR(e.reference_length, 0.4 - 0.005 - 30 * 9.81 / 1e5, 1e-6);
-    EXPECT_EQ(e.retraction, 0.398);
-  }
+  const scenario::Diagnostic at = scenario::site(sc, "belts[0].pretensioner.length");
+  EXPECT_EQ(at.line, 30);
+  EXPECT_EQ(at.path, "belts[0].pretensioner.length");
+  const sim::SettleResult st = sim::settle(sc.model, scenario::run_options(sc), scenario::settle_options(sc));
+  ASSERT_EQ(st.fit_problems.size(), 1u) << "settle fitted a belt shorter than its pretensioner";
+  EXPECT_EQ(st.fit_problems[0].key, "belts[0].pretensioner.length");
+  EXPECT_EQ(st.fit_problems[0].element, 0);
+  EXPECT_NEAR(st.model.belts[0].reference_length, 0.4 - 0.005 - 30 * 9.81 / 1e5, 1e-6);
+  EXPECT_EQ(st.model.belts[0].pretensioner.length, 0.398);
+  EXPECT_EQ(st.phases, 1);  // stopped there: no second phase against a belt that cannot be fitted
 }
 
 }  // namespace

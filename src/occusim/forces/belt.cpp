@@ -1,12 +1,12 @@
 // Belt loads: one continuous tension-only webbing with frictionless slip through its points
 // (model/belt.hpp, docs/belts.md). Every loop walks the points in order, so nothing is stored.
 #include "occusim/forces/belt.hpp"
+#include "occusim/forces/elements.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
-#include "occusim/dynamics/kinematics.hpp"
+#include <cstdio>
+#include <string>
 
 namespace occusim::forces {
 
@@ -52,7 +52,7 @@ void length_and_rate(const model::Belt& b, const model::Data& d, double& L, doub
 void apply_point_forces(const model::Belt& b, double T, model::Data& d) {
   const int n = static_cast<int>(b.points.size());
   const Mat3 R_VI = d.vehicle.R_IV.transpose();
-  int channel = b.channel_offset + b.points_channel;
+  int channel = b.channels.points;
   Vec3 p_prev = Vec3::Zero(), p = point_position(b.points[0], d), p_next = Vec3::Zero();
   for (int i = 0; i < n; ++i) {
     if (i + 1 < n) p_next = point_position(b.points[i + 1], d);
@@ -74,7 +74,7 @@ void apply_point_forces(const model::Belt& b, double T, model::Data& d) {
 }
 
 void write_parts(const model::Belt& b, double T, model::Data& d) {
-  int channel = b.channel_offset + b.parts_channel;
+  int channel = b.channels.parts;
   for (const model::BeltPart& part : b.parts) {
     double length = 0.0;
     for (int i = part.from; i < part.to; ++i) length += belt_segment_length(b, d, i);
@@ -89,12 +89,12 @@ void apply_belt(const model::Belt& b, const model::State& s, model::Data& d) {
   const double payout = b.limiter.active() ? s.w[b.state_offset] : 0.0;
   const BeltTension bt = b.fastened ? belt_tension(b, L, L_dot, s.t, payout) : BeltTension{};
   if (b.limiter.active()) d.wdot[b.state_offset] = bt.payout_rate;
-  double* out = d.element_out.data() + b.channel_offset;
-  out[0] = bt.tension;
-  out[1] = L;
-  out[2] = bt.strain;
-  if (b.payout_channel >= 0) out[b.payout_channel] = payout;
-  if (b.retraction_channel >= 0) out[b.retraction_channel] = b.pretensioner.retraction(s.t);
+  const model::BeltChannels& c = b.channels;
+  d.element_out[c.tension] = bt.tension;
+  d.element_out[c.length] = L;
+  d.element_out[c.strain] = bt.strain;
+  if (c.payout >= 0) d.element_out[c.payout] = payout;
+  if (c.retraction >= 0) d.element_out[c.retraction] = b.pretensioner.retraction(s.t);
   write_parts(b, bt.tension, d);
   apply_point_forces(b, bt.tension, d);
 }
@@ -164,26 +164,46 @@ double belt_reference_length(const model::Belt& b, double initial_length) {
   return initial_length + b.slack;
 }
 
-void set_reference_lengths(model::Model& m, const model::Data& d) {
+namespace {
+// Below this a stretch is taken as two coincident points, with no direction [m].
+constexpr double kCoincident = 1e-6;
+
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
+
+std::string belt_key(std::size_t i, const std::string& rest) {
+  return std::string(model::element_type(model::ElementKind::belts).section) + "[" + std::to_string(i) + "]." + rest;
+}
+}  // namespace
+
+void fit_belts(model::Model& m, const model::Data& d, std::vector<FitProblem>& problems) {
   for (std::size_t i = 0; i < m.belts.size(); ++i) {
     model::Belt& b = m.belts[i];
+    for (int j = 0; j + 1 < static_cast<int>(b.points.size()); ++j)
+      if (belt_segment_length(b, d, j) < kCoincident)
+        problems.push_back({model::ElementKind::belts, static_cast<int>(i), belt_key(i, "points[" + std::to_string(j + 1) + "]"),
+                            "coincides with points[" + std::to_string(j) +
+                                "] on the pose the belt is fitted to (less than 1 micrometre apart); the webbing "
+                                "between them has no direction"});
     b.initial_length = belt_length(b, d);
     b.reference_length = belt_reference_length(b, b.initial_length);
-    if (!(b.reference_length > b.pretensioner.length))
-      throw BeltFitError(i, b.reference_length, b.pretensioner.length,
-                         "belt " + b.name + ": its unstretched length " + std::to_string(b.reference_length) +
-                             " m does not exceed the pretensioner's " + std::to_string(b.pretensioner.length) +
-                             " m retraction");
+    if (b.pretensioner.active() && !(b.reference_length > b.pretensioner.length))
+      problems.push_back({model::ElementKind::belts, static_cast<int>(i), belt_key(i, "pretensioner.length"),
+                          "retracts " + metres(b.pretensioner.length) + " m of a webbing only " +
+                              metres(b.reference_length) + " m long (unstretched) on the pose belt \"" + b.name +
+                              "\" is fitted to"});
   }
 }
 
-void set_reference_lengths(model::Model& m) { set_reference_lengths(m, model::initial_state(m)); }
-
-void set_reference_lengths(model::Model& m, const model::State& s) {
-  model::Data d(m);
-  dynamics::vehicle_kinematics(m, s, d);
-  dynamics::kinematics(m, s, d);
-  set_reference_lengths(m, d);
+// Allowance for a pretensioner's work: kPretensionerForce [N] along its retraction length [m].
+ActiveEnergy active_energy_belts(const model::Model& m) {
+  constexpr double kPretensionerForce = 1e4;  // [N] the largest force assumed of a pretensioner
+  ActiveEnergy e;
+  for (const model::Belt& b : m.belts) e.energy += kPretensionerForce * b.pretensioner.length;
+  return e;
 }
 
 void apply_belts(const model::Model& m, const model::State& s, model::Data& d) {

@@ -1,11 +1,9 @@
 // Loads of the belts (see model/belt.hpp for the model and docs/belts.md for the equations).
 #pragma once
-#include <cstddef>
-#include <stdexcept>
-#include <string>
 
 #include "occusim/math/types.hpp"
 #include "occusim/model/belt.hpp"
+#include "occusim/forces/elements.hpp"
 #include "occusim/model/data.hpp"
 #include "occusim/model/model.hpp"
 #include "occusim/model/state.hpp"
@@ -14,7 +12,7 @@ namespace occusim::forces {
 
 // Adds the loads to d.seg[k].F / .M, writes the element's channels into d.element_out and the
 // rates of its internal states into d.wdot. Requires kinematics(). Allocates nothing.
-void apply_belts(const model::Model& m, const model::State& s, model::Data& d);
+// (apply_belts(m, s, d) is declared by the element list in forces/elements.hpp.)
 
 // Position and velocity of a belt point in R, inertial axes (requires kinematics):
 //   body point:    p = p_IG + R_IK p_K,  v = v_IG + w_IK x (p - p_IG)
@@ -45,23 +43,9 @@ BeltTension belt_tension(const model::Belt& b, double L, double L_dot, double t,
 
 // L0 from the geometric length at t = 0: + slack, or shortened to carry the pretension.
 double belt_reference_length(const model::Belt& b, double initial_length);
-// Sets initial_length and reference_length of every belt from the pose in d (kinematics at the
-// initial state), from the pose of state s at its time, or from the model's initial state.
-// sim::settle calls it with the settled state to fit the belts to the settled occupant. Throws
-// BeltFitError for a belt whose pretensioner would retract all of its webbing.
-struct BeltFitError : std::invalid_argument {
-  BeltFitError(std::size_t belt_index, double unstretched_length, double pretensioner_length,
-               const std::string& what)
-      : std::invalid_argument(what),
-        belt(belt_index),
-        reference_length(unstretched_length),
-        retraction(pretensioner_length) {}
-  std::size_t belt;         // index into Model::belts
-  double reference_length;  // L0 on the fitting pose [m]
-  double retraction;        // the pretensioner's length [m], >= reference_length
-};
-void set_reference_lengths(model::Model& m, const model::Data& d);
-void set_reference_lengths(model::Model& m, const model::State& s);
-void set_reference_lengths(model::Model& m);
+// fit_belts (declared in forces/elements.hpp, called by setup::fit_elements) sets initial_length and
+// reference_length of every belt from the pose in d; it reports a stretch shorter than 1 micrometre
+// (its direction is undefined) at "belts[i].points[j]" and a pretensioner that would retract all of
+// its webbing at "belts[i].pretensioner.length".
 
 }  // namespace occusim::forces

@@ -1,16 +1,17 @@
 // Loads of the intrusion planes and segment-to-segment contact pairs (see model/contact.hpp;
 // equations in docs/contact.md).
 #pragma once
+#include "occusim/forces/elements.hpp"
 #include "occusim/model/data.hpp"
 #include "occusim/model/model.hpp"
 #include "occusim/model/state.hpp"
 
 namespace occusim::forces {
 
-// Adds the loads of every plane and every contact pair (apply_plane_contacts, then
-// apply_pair_contacts) to d.seg[k].F / .M, writes their channels into d.element_out and the rates
-// of their hysteresis states into d.wdot. Requires kinematics(). Allocates nothing.
-void apply_planes(const model::Model& m, const model::State& s, model::Data& d);
+// apply_contacts (forces/elements.hpp) adds the loads of every plane and every contact pair
+// (apply_plane_contacts, then apply_pair_contacts) to d.seg[k].F / .M, writes their channels into
+// d.element_out and the rates of their hysteresis states into d.wdot. Requires kinematics().
+// Allocates nothing.
 
 // Ellipsoid-plane contacts (forces/contact_plane.cpp).
 void apply_plane_contacts(const model::Model& m, const model::State& s, model::Data& d);

@@ -44,7 +44,7 @@ void apply_pair(const model::ContactPair& c, const model::State& s, model::Data&
 }  // namespace
 
 void apply_pair_contacts(const model::Model& m, const model::State& s, model::Data& d) {
-  for (const model::ContactPair& c : m.contact_pairs) apply_pair(c, s, d);
+  for (const model::ContactPair& c : m.contacts.pairs) apply_pair(c, s, d);
 }
 
 }  // namespace occusim::forces

@@ -86,7 +86,7 @@ Vec3 contact_force(const model::ContactPlane& pl, const PlaneNow& p, const model
 }  // namespace
 
 void apply_plane_contacts(const model::Model& m, const model::State& s, model::Data& d) {
-  for (const model::ContactPlane& pl : m.planes) {
+  for (const model::ContactPlane& pl : m.contacts.planes) {
     const PlaneNow p = plane_at(pl, d.vehicle, s.t);
     Vec3 f_total_I = Vec3::Zero();
     for (const model::PlaneSegment& ps : pl.segments) f_total_I += contact_force(pl, p, ps, s, d);

@@ -1,6 +1,7 @@
 // Joint restraints: swing-twist (or coordinate) angles, per-axis generalized torques, and the couple
 // that does work against the angles' rates. Derivation: docs/joint-restraints.md, "Model equations".
 #include "occusim/forces/joint_restraint.hpp"
+#include "occusim/forces/elements.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -274,6 +275,11 @@ void apply_joint_restraints(const model::Model& m, const model::State& s, model:
     if (p >= 0) d.seg[static_cast<std::size_t>(p)].M -= l.T_I;
   }
 }
+
+// Passive: a restraint only gives back what it stored.
+ActiveEnergy active_energy_joint_restraints(const model::Model&) { return {}; }
+// No derived constants (`neutral_deg: hold` is resolved by the loader, load_joint_restraints.cpp).
+void fit_joint_restraints(model::Model&, const model::Data&, std::vector<FitProblem>&) {}
 
 double joint_restraint_energy(const model::Model& m, const model::State& s, const model::Data& d) {
   double V = 0.0;

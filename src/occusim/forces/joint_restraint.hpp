@@ -2,6 +2,7 @@
 #pragma once
 #include "occusim/math/types.hpp"
 #include "occusim/math/units.hpp"
+#include "occusim/forces/elements.hpp"
 #include "occusim/model/data.hpp"
 #include "occusim/model/model.hpp"
 #include "occusim/model/state.hpp"
@@ -10,7 +11,7 @@ namespace occusim::forces {
 
 // Adds the loads to d.seg[k].M (couples: +T on the child, -T on the parent), writes the element's
 // channels into d.element_out. No internal states. Requires kinematics(). Allocates nothing.
-void apply_joint_restraints(const model::Model& m, const model::State& s, model::Data& d);
+// (apply_joint_restraints(m, s, d) is declared by the element list in forces/elements.hpp.)
 
 // The couple [N m, inertial components] restraint e applies to its segment (its parent gets the
 // negative): what a load cell across that joint reads besides the constraint load (joint_loads.hpp).

@@ -17,6 +17,7 @@
 //   seed Eq. 18 resultants: F_k += F, M_k += (p_IP - p_IG) x F.
 // The seat is fixed to the vehicle, whose motion is prescribed: no reaction is needed.
 #include "occusim/forces/seat.hpp"
+#include "occusim/forces/elements.hpp"
 
 #include "occusim/forces/force_law.hpp"
 #include "occusim/forces/panel_edge.hpp"
@@ -71,6 +72,10 @@ SiteContact contact(const model::SeatSpring& sp, const model::SeatSurface& surf,
 }
 
 }  // namespace
+
+// Passive: springs on surfaces fixed in the vehicle.
+ActiveEnergy active_energy_seat(const model::Model&) { return {}; }
+void fit_seat(model::Model&, const model::Data&, std::vector<FitProblem>&) {}  // no derived constants
 
 void apply_seat(const model::Model& m, const model::State& s, model::Data& d) {
   const model::VehicleData& veh = d.vehicle;

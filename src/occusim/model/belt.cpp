@@ -40,33 +40,33 @@ void register_belts(Model& m) {
   for (const Segment& s : m.segments) segment_names.push_back(s.name);
   for (Belt& b : m.belts) {
     auto& ch = m.element_channels;
-    b.channel_offset = static_cast<int>(ch.size());
+    const int index = static_cast<int>(&b - m.belts.data());
+    const auto add = [&](const std::string& name, const char* unit) {
+      ch.push_back({name, unit, ElementKind::belts, index});
+      return static_cast<int>(ch.size()) - 1;
+    };
     b.state_offset = m.nw;
     const std::string pre = "belt." + b.name + ".";
-    ch.push_back({pre + "tension", "N"});
-    ch.push_back({pre + "length", "m"});
-    ch.push_back({pre + "strain", "1"});
-    const auto relative = [&] { return static_cast<int>(ch.size()) - b.channel_offset; };
-    b.payout_channel = b.retraction_channel = -1;
+    BeltChannels& c = b.channels;
+    c.tension = add(pre + "tension", "N");
+    c.length = add(pre + "length", "m");
+    c.strain = add(pre + "strain", "1");
+    c.payout = c.retraction = -1;
     if (b.limiter.active()) {
-      b.payout_channel = relative();
-      ch.push_back({pre + "payout", "m"});
+      c.payout = add(pre + "payout", "m");
       m.nw += 1;  // the paid-out webbing length
     }
-    if (b.pretensioner.active()) {
-      b.retraction_channel = relative();
-      ch.push_back({pre + "retraction", "m"});
-    }
-    b.parts_channel = relative();
+    if (b.pretensioner.active()) c.retraction = add(pre + "retraction", "m");
+    c.parts = static_cast<int>(ch.size());
     for (const BeltPart& part : b.parts) {
-      ch.push_back({pre + part.name + ".tension", "N"});
-      ch.push_back({pre + part.name + ".length", "m"});
+      add(pre + part.name + ".tension", "N");
+      add(pre + part.name + ".length", "m");
     }
-    b.points_channel = relative();
+    c.points = static_cast<int>(ch.size());
     for (int i = 0; i < static_cast<int>(b.points.size()); ++i) {
       if (!b.points[i].on_body()) continue;
       const std::string label = pre + belt_point_label(b, i, segment_names) + ".force.veh.";
-      for (const char* axis : {"x", "y", "z"}) ch.push_back({label + axis, "N"});
+      for (const char* axis : {"x", "y", "z"}) add(label + axis, "N");
     }
   }
 }

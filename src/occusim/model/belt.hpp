@@ -56,6 +56,16 @@ struct Pretensioner {
   double retraction_rate(double t) const;  // [m/s]
 };
 
+// Where a belt's channels are in Data::element_out (absolute indices, set by register_belts): the
+// one layout that model/belt.cpp names and forces/belt.cpp writes.
+struct BeltChannels {
+  int tension = 0, length = 0, strain = 0;  // [N], [m], [1]
+  int payout = -1;      // [m], with a load limiter, else -1
+  int retraction = -1;  // [m], with a pretensioner, else -1
+  int parts = 0;        // first of 2 per part: tension [N], length [m]
+  int points = 0;       // first of 3 per body point: force on it, vehicle axes x, y, z [N]
+};
+
 struct Belt {
   std::string name;
   std::vector<BeltPoint> points;  // at least 2, in webbing order
@@ -65,7 +75,7 @@ struct Belt {
   double stiffness = 0.0;  // [N per unit strain] (= EA of the webbing)
   Table table;
   double damping = 0.0;    // [N s]: tension damping * de/dt (per unit strain rate), only while taut
-  // Reference length at t = 0 (forces::set_reference_lengths): L0 = initial_length + slack, or
+  // Reference length at t = 0 (setup::fit_elements): L0 = initial_length + slack, or
   // L0 such that T_el((initial_length - L0) / L0) = pretension. At most one of the two is nonzero.
   double slack = 0.0;       // [m]
   double pretension = 0.0;  // [N]
@@ -74,14 +84,13 @@ struct Belt {
   // false: unbuckled, the webbing carries no tension (sim::settle's first phase, before the belt
   // is fitted to the settled occupant; docs/belts.md "Fitting after settling").
   bool fastened = true;
-  double initial_length = 0.0;    // geometric length at the initial state [m] (set_reference_lengths)
-  double reference_length = 0.0;  // L0: unstretched length at t = 0 [m] (set_reference_lengths)
+  double initial_length = 0.0;    // geometric length at the initial state [m] (setup::fit_elements)
+  double reference_length = 0.0;  // L0: unstretched length at t = 0 [m] (setup::fit_elements)
 
-  // Channel layout (register_belts): tension, length, strain, [payout], [retraction], then per part
-  // tension and length, then per body point the force on it in vehicle axes x, y, z.
-  int channel_offset = 0;  // first of its channels in Data::element_out (finalize_elements)
-  int state_offset = 0;    // its payout state in State::w, when load-limited (finalize_elements)
-  int payout_channel = -1, retraction_channel = -1, parts_channel = 0, points_channel = 0;  // relative
+  // Channels (register_belts, in this order): tension, length, strain, [payout], [retraction], then
+  // per part tension and length, then per body point the force on it in vehicle axes x, y, z.
+  BeltChannels channels;
+  int state_offset = 0;  // its payout state in State::w, when load-limited (finalize_elements)
 };
 
 // The label of point i in channel names: its name, else the segment name (with "_<i>" appended

@@ -27,16 +27,17 @@ std::optional<ContactEllipsoid> default_contact_ellipsoid(const Shape& shape) {
 
 namespace {
 
-void add_channel(Model& m, std::string name, const char* unit) {
-  m.element_channels.push_back({std::move(name), unit});
+// `element`: the plane's index, or planes.size() + the pair's index (ScalarChannel::element).
+void add_channel(Model& m, std::string name, const char* unit, int element) {
+  m.element_channels.push_back({std::move(name), unit, ElementKind::contacts, element});
 }
 
 // penetration, normal force, friction force of one contact, under `prefix`.
-int add_contact_channels(Model& m, const std::string& prefix) {
+int add_contact_channels(Model& m, const std::string& prefix, int element) {
   const int offset = static_cast<int>(m.element_channels.size());
-  add_channel(m, prefix + ".penetration", "m");
-  add_channel(m, prefix + ".normal_force", "N");
-  add_channel(m, prefix + ".friction_force", "N");
+  add_channel(m, prefix + ".penetration", "m", element);
+  add_channel(m, prefix + ".normal_force", "N", element);
+  add_channel(m, prefix + ".friction_force", "N", element);
   return offset;
 }
 
@@ -52,7 +53,7 @@ int add_state(Model& m, const ForceLaw& law) { return law.hysteresis() ? m.nw++ 
 // The intrusion tables' kinks join the pulse breakpoints, so the integrators step to them
 // (DESIGN.md decision 7). Sorted and unique, so registering twice changes nothing.
 void merge_breakpoints(Model& m) {
-  for (const ContactPlane& p : m.planes)
+  for (const ContactPlane& p : m.contacts.planes)
     m.breakpoints.insert(m.breakpoints.end(), p.intrusion.x.begin(), p.intrusion.x.end());
   std::sort(m.breakpoints.begin(), m.breakpoints.end());
   m.breakpoints.erase(std::unique(m.breakpoints.begin(), m.breakpoints.end()), m.breakpoints.end());
@@ -64,21 +65,23 @@ void merge_breakpoints(Model& m) {
 // axes), then per segment plane.<name>.<segment>.{penetration, normal_force, friction_force}.
 // Per pair: contact.<name>.{penetration, normal_force, friction_force}.
 void register_contacts(Model& m) {
-  for (ContactPlane& p : m.planes) {
+  for (ContactPlane& p : m.contacts.planes) {
+    const int element = static_cast<int>(&p - m.contacts.planes.data());
     p.channel_offset = static_cast<int>(m.element_channels.size());
     p.state_offset = m.nw;
-    for (const char* axis : {"x", "y", "z"}) add_channel(m, "plane." + p.name + ".force.veh." + axis, "N");
+    for (const char* axis : {"x", "y", "z"}) add_channel(m, "plane." + p.name + ".force.veh." + axis, "N", element);
     for (PlaneSegment& ps : p.segments) {
       const std::string& segment = segment_name(m, ps.segment, p.name);
-      ps.channel_offset = add_contact_channels(m, "plane." + p.name + "." + segment);
+      ps.channel_offset = add_contact_channels(m, "plane." + p.name + "." + segment, element);
       ps.state = add_state(m, ps.law);
     }
   }
-  for (ContactPair& c : m.contact_pairs) {
+  for (ContactPair& c : m.contacts.pairs) {
     segment_name(m, c.segment[0], c.name);
     segment_name(m, c.segment[1], c.name);
     c.state_offset = m.nw;
-    c.channel_offset = add_contact_channels(m, "contact." + c.name);
+    const int element = static_cast<int>(m.contacts.planes.size() + (&c - m.contacts.pairs.data()));
+    c.channel_offset = add_contact_channels(m, "contact." + c.name, element);
     c.state = add_state(m, c.law);
   }
   merge_breakpoints(m);

@@ -72,4 +72,11 @@ struct ContactPair {
   int state = -1;          // index of d_max in State::w; -1 without hysteresis
 };
 
+// The contact element type (model/element_types.hpp): intrusion planes and contact pairs, read
+// together (they share the segments' contact ellipsoids) and registered planes first.
+struct Contacts {
+  std::vector<ContactPlane> planes;
+  std::vector<ContactPair> pairs;
+};
+
 }  // namespace occusim::model

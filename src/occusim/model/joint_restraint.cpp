@@ -27,14 +27,15 @@ const char* restraint_axis_name(RestraintAngles angles, JointType joint, int i) 
 
 void register_joint_restraints(Model& m) {
   for (JointRestraint& e : m.joint_restraints) {
+    const int index = static_cast<int>(&e - m.joint_restraints.data());
     e.channel_offset = static_cast<int>(m.element_channels.size());
     e.state_offset = m.nw;  // no internal states
     const JointType joint = m.segments.at(static_cast<std::size_t>(e.segment)).joint;
     const std::string prefix = "joint_restraint." + e.name + ".";
     for (int i = 0; i < e.n_axes; ++i) {
       const std::string axis = restraint_axis_name(e.angles, joint, i);
-      m.element_channels.push_back({prefix + axis + ".angle", "deg"});
-      m.element_channels.push_back({prefix + axis + ".torque", "N m"});
+      m.element_channels.push_back({prefix + axis + ".angle", "deg", {}, index});
+      m.element_channels.push_back({prefix + axis + ".torque", "N m", {}, index});
     }
   }
 }

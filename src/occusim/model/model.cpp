@@ -108,13 +108,21 @@ void collect_breakpoints(Model& m) {
 
 }  // namespace
 
+// Each type registers its channels (model/element_types.hpp order); they are marked as its own.
 void finalize_elements(Model& m) {
   m.element_channels.clear();
   m.nw = 0;
-  register_joint_restraints(m);
-  register_seat(m);
-  register_belts(m);
-  register_contacts(m);
+  const auto mark = [&m](std::size_t first, ElementKind kind) {
+    for (std::size_t i = first; i < m.element_channels.size(); ++i) m.element_channels[i].kind = kind;
+  };
+#define OCCUSIM_REGISTER(name, Storage, section, second, hint) \
+  {                                                            \
+    const std::size_t first = m.element_channels.size();       \
+    register_##name(m);                                        \
+    mark(first, ElementKind::name);                            \
+  }
+  OCCUSIM_FORCE_ELEMENTS(OCCUSIM_REGISTER)
+#undef OCCUSIM_REGISTER
 }
 
 Model build(Model m) {

@@ -13,11 +13,7 @@
 #include <vector>
 
 #include "occusim/math/types.hpp"
-#include "occusim/model/belt.hpp"
-#include "occusim/model/contact.hpp"
 #include "occusim/model/elements.hpp"
-#include "occusim/model/joint_restraint.hpp"
-#include "occusim/model/seat.hpp"
 #include "occusim/model/table.hpp"
 
 namespace occusim::model {
@@ -92,12 +88,11 @@ struct Model {
   std::vector<int> speed_parent;
   std::vector<int> speed_segment;  // speed_segment[i]: the segment whose joint owns speed i
 
-  // Force elements (issue 3; model/elements.hpp). Set after build(), then finalize_elements().
-  std::vector<JointRestraint> joint_restraints;
-  Seat seat;                                    // seat surfaces and support springs (model/seat.hpp)
-  std::vector<Belt> belts;
-  std::vector<ContactPlane> planes;
-  std::vector<ContactPair> contact_pairs;
+  // Force elements (issue 3): one member per type of model/element_types.hpp, `Storage name;`
+  // (joint_restraints, seat, belts, contacts, ...). Set after build(), then finalize_elements().
+#define OCCUSIM_ELEMENT_STORAGE(name, Storage, section, second, hint) Storage name;
+  OCCUSIM_FORCE_ELEMENTS(OCCUSIM_ELEMENT_STORAGE)
+#undef OCCUSIM_ELEMENT_STORAGE
   std::vector<ScalarChannel> element_channels;  // every element's output channels, in order
   int nw = 0;                                   // number of force-element internal states
 

@@ -5,7 +5,8 @@
 //   - belts: routing points in webbing order, each a vehicle anchor (vehicle axes, from the
 //     vehicle origin) or a body point (segment name, from G_k in segment axes);
 //   - seat surfaces and intrusion planes: point, normal and, when bounded, centre, in-plane axes
-//     and half-widths (vehicle axes); planes also their intrusion table;
+//     and half-widths (vehicle axes); planes also their intrusion table; contact pairs, joint
+//     restraints: names and segments (each element type writes its own keys: output/element_json.hpp);
 //   - the vehicle frame (SAE J211: x forward, y right, z down) and the scenario's main parameters.
 // Everything in SI units. The pose of segment k at each output time comes from the channels
 // SEGMENT.cg.pos.veh.{x,y,z} and SEGMENT.angle.veh.{alpha,beta,gamma} (R_VK = Rx(a) Ry(b) Rz(g)).

@@ -16,6 +16,7 @@
 #include "occusim/io/files.hpp"
 #include "occusim/scenario/load_parts.hpp"
 #include "occusim/scenario/scenario.hpp"
+#include "occusim/setup/fit_elements.hpp"
 #include "occusim/sim/run.hpp"
 
 namespace occusim::scenario {
@@ -225,14 +226,21 @@ Bodies read_bodies(Reader& r, const Field& root, model::Model& model) {
   return Bodies::Built;
 }
 
-// The sections that refer to the bodies: force elements, lab channels, injury, plots.
-void read_sections(Reader& r, const Field& root, Scenario& sc) {
-  detail::read_joint_restraints(r, root, sc.model);
-  detail::read_seat(r, root, sc.model);
-  detail::read_belts(r, root, sc.model, sc.pretensioner_sites);
-  detail::read_planes(r, root, sc.model);
+// The derived constants of the force elements on the initial state (setup/fit_elements.hpp);
+// what cannot be fitted is reported at its key.
+void fit_elements(Reader& r, const Scenario& sc, model::Model& m) {
+  for (const forces::FitProblem& p : setup::fit_elements(m)) r.error(site(sc, p.key), p.message);
+}
+
+// The sections that refer to the bodies: force elements (model/element_types.hpp, in its order),
+// lab channels, injury, plots. The elements are fitted to the initial pose when all is well.
+void read_sections(Reader& r, const Field& root, Scenario& sc, bool fit) {
+#define OCCUSIM_READ(name, Storage, section, second, hint) detail::read_##name(r, root, sc.model);
+  OCCUSIM_FORCE_ELEMENTS(OCCUSIM_READ)
+#undef OCCUSIM_READ
   detail::read_injury(r, root, sc.model, sc.injury);
   model::finalize_elements(sc.model);
+  if (fit && r.error_count() == 0) fit_elements(r, sc, sc.model);
   read_lab_channels(r, root, sc.model);
   detail::read_plots(r, root, sc.model, sc.plots);
 }
@@ -248,32 +256,47 @@ bool is_unresolved_reference(const std::string& message) {
 void read_sections_without_references(Reader& r, const Field& root, Scenario& sc) {
   std::vector<Diagnostic> found;
   Reader quiet(r.file(), found);
-  read_sections(quiet, root, sc);
+  read_sections(quiet, root, sc, false);
   for (Diagnostic& d : found)
     if (!is_unresolved_reference(d.message)) r.error(d, d.message);
 }
 
-// The sites of the keys the work limits name (Scenario::key_sites), so that their errors point
-// into the file as it was loaded.
-void record_key_sites(Reader& r, const Field& root, std::map<std::string, Diagnostic>& sites) {
-  for (const std::string path : {"duration", "output.rate", "integrator.step", "integrator.max_step",
-                                 "integrator.formulation", "settle.duration"}) {
-    const auto dot = path.find('.');
-    const auto parent = dot == std::string::npos ? std::optional<Field>(root) : r.optional(root, path.substr(0, dot));
-    if (!parent || !parent->node.IsMap()) continue;
-    if (const auto f = r.optional(*parent, dot == std::string::npos ? path : path.substr(dot + 1)))
-      sites[path] = r.site(*f);
+// The site of every key and list item of the file (Scenario::key_sites), so that the checks made
+// after loading (the work limits, the belts fitted on the settled occupant) point into the file as
+// it was loaded. Nesting beyond kMaxSiteDepth and nodes beyond the first kMaxSites are not recorded
+// (their checks point at the file): an alias expands to its whole anchor each time it is used, so
+// a walk of a "billion laughs" file would never end.
+constexpr int kMaxSiteDepth = 32;
+constexpr std::size_t kMaxSites = 100000;
+
+void record_key_sites(Reader& r, const Field& f, std::map<std::string, Diagnostic>& sites, std::size_t& visited,
+                      int depth) {
+  if (depth > kMaxSiteDepth || ++visited > kMaxSites) return;
+  if (!f.path.empty()) sites.emplace(f.path, r.site(f));
+  if (f.node.IsSequence()) {
+    for (const Field& item : r.items(f)) record_key_sites(r, item, sites, visited, depth + 1);
+  } else if (f.node.IsMap()) {
+    for (const auto& kv : f.node)
+      if (kv.first.IsScalar())
+        if (const auto child = r.optional(f, kv.first.Scalar())) record_key_sites(r, *child, sites, visited, depth + 1);
   }
+}
+
+void record_key_sites(Reader& r, const Field& root, std::map<std::string, Diagnostic>& sites) {
+  std::size_t visited = 0;
+  record_key_sites(r, root, sites, visited, 0);
 }
 
 Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir) {
   Scenario sc;
   sc.file = r.file();
   if (!r.expect_map(root)) return sc;
-  r.check_keys(root,
-               {"title", "duration", "gravity", "integrator", "output", "vehicle", "occupant", "segments",
-                "joint_restraints", "seat", "belts", "planes", "contacts", "settle", "plots",
-                "injury"});
+  std::vector<std::string> keys = {"title",    "duration", "gravity",  "integrator", "output", "vehicle",
+                                   "occupant", "segments", "settle",   "plots",      "injury"};
+  for (const model::ElementTypeInfo& e : model::kElementTypes)  // the force elements' sections
+    for (const std::string_view section : {e.section, e.second_section})
+      if (!section.empty()) keys.emplace_back(section);
+  r.check_keys(root, keys);
   r.get(root, "title", sc.model.title);
   if (const auto d = r.required(root, "duration"))
     if (const auto v = r.number(*d, Limit::Positive)) sc.duration = *v;
@@ -287,8 +310,8 @@ Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir
   // Every section is read whatever failed before it (a misspelt `titel:` used to hide every
   // error of the force elements, injury and plots); only the bodies are a prerequisite.
   switch (read_bodies(r, root, sc.model)) {
-    case Bodies::Built:
-    case Bodies::StandIn: read_sections(r, root, sc); break;
+    case Bodies::Built: read_sections(r, root, sc, true); break;
+    case Bodies::StandIn: read_sections(r, root, sc, false); break;
     case Bodies::Incomplete: read_sections_without_references(r, root, sc); break;
     case Bodies::None: break;
   }
@@ -345,6 +368,13 @@ std::optional<YAML::Mark> second_document(const std::string& yaml_text) {
 }
 
 }  // namespace
+
+Diagnostic site(const Scenario& sc, const std::string& path) {
+  const auto it = sc.key_sites.find(path);
+  Diagnostic d = it != sc.key_sites.end() ? it->second : Diagnostic{sc.file, 0, 0, path, ""};
+  d.message.clear();
+  return d;
+}
 
 Scenario load_string(const std::string& yaml_text, const std::string& file_name_for_messages,
                      const std::string& base_dir_for_csv) {

@@ -15,22 +15,11 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "occusim/dynamics/kinematics.hpp"
-#include "occusim/forces/belt.hpp"
 #include "occusim/scenario/load_parts.hpp"
 
 namespace occusim::scenario::detail {
 
 namespace {
-
-// Where each belt came from, for the checks that need the initial pose.
-struct BeltSource {
-  std::size_t index;  // into Model::belts
-  Field belt;
-  std::vector<Field> points;
-  std::optional<Field> pretensioner_length;
-};
-
 
 // {vehicle: [x, y, z]} or {segment: NAME, point: [x, y, z]}, each with an optional `name`.
 bool read_point(Reader& r, const Field& f, const model::Model& m, model::BeltPoint& out) {
@@ -59,7 +48,7 @@ bool read_point(Reader& r, const Field& f, const model::Model& m, model::BeltPoi
   return r.error_count() == errors;
 }
 
-void read_points(Reader& r, const Field& belt, const model::Model& m, model::Belt& b, BeltSource& src) {
+void read_points(Reader& r, const Field& belt, const model::Model& m, model::Belt& b) {
   const auto list = r.required(belt, "points");
   if (!list) return;
   if (!r.expect_list(*list, 2)) return;
@@ -72,7 +61,6 @@ void read_points(Reader& r, const Field& belt, const model::Model& m, model::Bel
         r.error(item, "duplicate point name \"" + pt.name + "\" (also points[" + std::to_string(j) + "])");
     any_body = any_body || pt.on_body();
     b.points.push_back(pt);
-    src.points.push_back(item);
   }
   if (ok && !any_body)
     r.error(*list, "every point is fixed in the vehicle, so the belt cannot act on the occupant; "
@@ -189,7 +177,7 @@ void read_limiter(Reader& r, const Field& belt, model::Belt& b) {
                                                  fmt(b.limiter.force) + " N");
 }
 
-void read_pretensioner(Reader& r, const Field& belt, model::Belt& b, BeltSource& src) {
+void read_pretensioner(Reader& r, const Field& belt, model::Belt& b) {
   const auto f = r.optional(belt, "pretensioner");
   if (!f || !r.expect_map(*f)) return;
   r.check_keys(*f, {"start", "duration", "length"});
@@ -200,10 +188,9 @@ void read_pretensioner(Reader& r, const Field& belt, model::Belt& b, BeltSource&
   const auto dt = duration ? r.number(*duration, Limit::Positive) : std::nullopt;
   const auto l = length ? r.number(*length, Limit::Positive) : std::nullopt;
   if (t0 && dt && l) b.pretensioner = {*t0, *dt, *l};
-  if (length) src.pretensioner_length.emplace(*length);  // constructed: never assign to a Field
 }
 
-bool read_belt(Reader& r, const Field& f, const model::Model& m, model::Belt& b, BeltSource& src) {
+bool read_belt(Reader& r, const Field& f, const model::Model& m, model::Belt& b) {
   if (!r.expect_map(f)) return false;
   const std::size_t errors = r.error_count();
   r.check_keys(f, {"name", "points", "parts", "stiffness", "damping", "slack", "pretension", "load_limiter",
@@ -212,56 +199,26 @@ bool read_belt(Reader& r, const Field& f, const model::Model& m, model::Belt& b,
     if (const auto s = read_channel_name(r, *n)) b.name = *s;
   for (const model::Belt& other : m.belts)
     if (!b.name.empty() && other.name == b.name) r.error(*r.optional(f, "name"), "duplicate belt name \"" + b.name + "\"");
-  read_points(r, f, m, b, src);
+  read_points(r, f, m, b);
   read_parts(r, f, b);
   read_law(r, f, b);
   read_initial_tension(r, f, b);
   read_limiter(r, f, b);
-  read_pretensioner(r, f, b, src);
+  read_pretensioner(r, f, b);
   return r.error_count() == errors;
-}
-
-// Checks that need the initial pose: no stretch of zero length (its direction is undefined) and a
-// pretensioner shorter than the webbing; then sets each belt's L(0) and L0.
-void finish_geometry(Reader& r, model::Model& m, const std::vector<BeltSource>& sources) {
-  model::Data d(m);
-  const model::State s = model::initial_state(m);
-  dynamics::vehicle_kinematics(m, s, d);
-  dynamics::kinematics(m, s, d);
-  for (const BeltSource& src : sources) {
-    model::Belt& b = m.belts[src.index];
-    for (int i = 0; i + 1 < static_cast<int>(b.points.size()); ++i)
-      if (forces::belt_segment_length(b, d, i) < 1e-6)
-        r.error(src.points[i + 1], "coincides with points[" + std::to_string(i) +
-                                       "] at the initial pose (less than 1 micrometre apart); the webbing between "
-                                       "them has no direction");
-    b.initial_length = forces::belt_length(b, d);
-    b.reference_length = forces::belt_reference_length(b, b.initial_length);
-    if (b.pretensioner.active() && !(b.pretensioner.length < b.reference_length))
-      r.error(*src.pretensioner_length, "retracts " + fmt(b.pretensioner.length) + " m of a webbing only " +
-                                            fmt(b.reference_length) + " m long (unstretched, at t = 0)");
-  }
 }
 
 }  // namespace
 
-void read_belts(Reader& r, const Field& root, model::Model& m, std::vector<Diagnostic>& pretensioner_sites) {
+// The checks that need a pose (coincident points, a pretensioner longer than the webbing) are made
+// where the belts are fitted to it: setup::fit_elements, which the loader runs on the initial state.
+void read_belts(Reader& r, const Field& root, model::Model& m) {
   const auto list = r.optional(root, "belts");
   if (!list || !r.expect_list(*list)) return;
-  const std::size_t errors = r.error_count();
-  std::vector<BeltSource> sources;
   for (const Field& item : r.items(*list)) {
     model::Belt b;
-    BeltSource src{m.belts.size(), item, {}, std::nullopt};
-    if (!read_belt(r, item, m, b, src)) continue;
-    m.belts.push_back(std::move(b));
-    sources.push_back(std::move(src));
+    if (read_belt(r, item, m, b)) m.belts.push_back(std::move(b));
   }
-  if (r.error_count() != errors) return;
-  finish_geometry(r, m, sources);
-  pretensioner_sites.assign(m.belts.size(), Diagnostic{});
-  for (const BeltSource& src : sources)
-    if (src.pretensioner_length) pretensioner_sites[src.index] = r.site(*src.pretensioner_length);
 }
 
 }  // namespace occusim::scenario::detail

@@ -56,12 +56,12 @@ std::vector<model::Segment> to_model_segments(const std::vector<SegmentSpec>& sp
 void read_pulse(Reader& r, const Field& pulse, const std::string& base_dir, model::VehiclePulse& out);
 
 // Force-element sections (issue 3), read after the bodies are built so that segment names
-// resolve; each fills its part of the model (model/<element>.hpp). One file each.
-void read_joint_restraints(Reader& r, const Field& root, model::Model& m);
-void read_seat(Reader& r, const Field& root, model::Model& m);
-// Also fills pretensioner_sites, one per belt (Scenario::pretensioner_sites).
-void read_belts(Reader& r, const Field& root, model::Model& m, std::vector<Diagnostic>& pretensioner_sites);
-void read_planes(Reader& r, const Field& root, model::Model& m);  // planes and contact pairs
+// resolve: read_<name> reads the sections of its type (model/element_types.hpp) from the root map
+// and fills its part of the model (model/<element>.hpp). One file each, scenario/load_<element>.cpp.
+#define OCCUSIM_DECLARE_READ(name, Storage, section, second, hint) \
+  void read_##name(Reader& r, const Field& root, model::Model& m);
+OCCUSIM_FORCE_ELEMENTS(OCCUSIM_DECLARE_READ)
+#undef OCCUSIM_DECLARE_READ
 // `bounds.edge_width` of a panel (plane or seat surface; forces/panel_edge.hpp) into `out` [m]:
 // >= 0 and at most the smaller half-width (load_planes.cpp).
 void read_edge_width(Reader& r, const Field& bounds, double half_u, double half_v, double& out);

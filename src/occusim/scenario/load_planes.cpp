@@ -229,7 +229,7 @@ void read_plane(Reader& r, const Field& item, model::Model& m, const Ellipsoids&
   }
   if (const auto f = r.optional(item, "friction")) read_friction(r, *f, def.friction);
   read_plane_segments(r, item, m, ell, def, p);
-  if (r.error_count() == errors) m.planes.push_back(std::move(p));
+  if (r.error_count() == errors) m.contacts.planes.push_back(std::move(p));
 }
 
 // `{name, segments: [a, b], law: {...}, friction: ...}`.
@@ -255,12 +255,12 @@ void read_pair(Reader& r, const Field& item, model::Model& m, const Ellipsoids& 
   }
   if (const auto f = r.required(item, "law")) read_force_law(r, *f, c.law);
   if (const auto f = r.optional(item, "friction")) read_friction(r, *f, c.friction);
-  if (r.error_count() == errors) m.contact_pairs.push_back(std::move(c));
+  if (r.error_count() == errors) m.contacts.pairs.push_back(std::move(c));
 }
 
 }  // namespace
 
-void read_planes(Reader& r, const Field& root, model::Model& m) {
+void read_contacts(Reader& r, const Field& root, model::Model& m) {
   Ellipsoids ell = default_ellipsoids(m);
   const auto c = r.optional(root, "contacts");
   const bool long_form = c && c->node.IsMap();  // {ellipsoids: {...}, pairs: [...]}, else a list of pairs

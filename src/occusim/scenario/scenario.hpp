@@ -84,15 +84,14 @@ struct Scenario {
   InjurySpec injury;
   double duration = 0.0;  // simulated time [s]
   std::vector<PlotSpec> plots;  // the file's `plots:`, else default_plots(model) (load_plots.cpp)
-  // Per belt of model.belts: where its `pretensioner.length` is (message empty; line 0 and path
-  // empty without a pretensioner), for the check that can only be made on the settled occupant
-  // (forces::BeltFitError).
-  std::vector<Diagnostic> pretensioner_sites;
-  // Where the keys the work estimate names are ("duration", "output.rate", "integrator.step",
-  // "integrator.max_step", "integrator.formulation", "settle.duration"), for its errors
-  // (work_estimate.hpp); a key left at its default is absent.
+  // Where every key and list item of the file is, by YAML key path ("belts[0].pretensioner.length"),
+  // for the checks made after loading: the work estimate (work_estimate.hpp) and the belts fitted
+  // on the settled occupant (setup/fit_elements.hpp); a key left at its default is absent.
   std::map<std::string, Diagnostic> key_sites;
 };
+
+// Where `path` is in sc's file (Scenario::key_sites), message empty; line 0 when it is not there.
+Diagnostic site(const Scenario& sc, const std::string& path);
 
 // At most this many diagnostics are kept (the first in file order), then one "and N more errors":
 // a broken generated file can have an error per line, and nobody reads past the first screens.

@@ -30,15 +30,6 @@ double settle_phases(const Scenario& sc) {
   return 1.0;
 }
 
-// Where `path` ("integrator.max_step") is in the file, as the loader recorded it (Scenario::key_sites);
-// line 0 when the key was left at its default.
-Diagnostic site(const Scenario& sc, const std::string& path) {
-  const auto it = sc.key_sites.find(path);
-  Diagnostic d = it != sc.key_sites.end() ? it->second : Diagnostic{sc.file, 0, 0, path, ""};
-  d.message.clear();
-  return d;
-}
-
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);

@@ -68,11 +68,12 @@ void check_swing_singularity(const model::Model& m, const model::Data& d, double
 }
 
 namespace {
-// The restraint whose channels `channel` belongs to, or nullptr.
-const model::JointRestraint* restraint_of(const model::Model& m, const std::string& channel) {
-  for (const auto& e : m.joint_restraints)
-    if (channel.rfind("joint_restraint." + e.name + ".", 0) == 0) return &e;
-  return nullptr;
+// The joint restraint that writes element channel e, or nullptr.
+const model::JointRestraint* restraint_of(const model::Model& m, int e) {
+  if (e < 0) return nullptr;
+  const model::ScalarChannel& c = m.element_channels[static_cast<std::size_t>(e)];
+  if (c.kind != model::ElementKind::joint_restraints || c.element < 0) return nullptr;
+  return &m.joint_restraints[static_cast<std::size_t>(c.element)];
 }
 
 // First segment whose kinematics or loads are not finite, or -1.
@@ -93,10 +94,10 @@ int non_finite_channel(const model::Model& m, const model::Data& d) {
   return -1;
 }
 
-// What to change, by the kind of element at fault (channel names: model/elements.hpp); a joint
-// restraint that swung through its singularity (now, or warned of earlier) is named as such.
-std::string hint_for(const model::Model& m, const model::Data& d, const Result& r, const std::string& channel,
-                     Outcome o) {
+// What to change, by the type of the element at fault (element channel `channel`, -1 for none:
+// its hint in model/element_types.hpp); a joint restraint that swung through its singularity (now,
+// or warned of earlier) is named as such.
+std::string hint_for(const model::Model& m, const model::Data& d, const Result& r, int channel, Outcome o) {
   if (const model::JointRestraint* e = restraint_of(m, channel)) {
     if (has_warning_on(r, swing_prefix(*e)) || forces::restraint_swing(m, d, *e) > forces::kSwingGuard)
       return "the joint swung to within 5 deg of its swing-twist singularity at 180 deg: its stops did not "
@@ -112,11 +113,8 @@ std::string hint_for(const model::Model& m, const model::Data& d, const Result& 
   if (o == Outcome::TooManySteps)
     return "the motion needs far more steps than expected (a stiff contact or restraint?)";
   const std::string step = "; or reduce integrator.step (rk4) / integrator.max_step (dopri5)";
-  if (channel.rfind("plane.", 0) == 0 || channel.rfind("contact.", 0) == 0)
-    return "contact stiffness too high for the step (check the law's units: N/m)" + step;
-  if (channel.rfind("belt.", 0) == 0) return "belt stiffness or damping too high for the step" + step;
-  if (channel.rfind("seat.", 0) == 0) return "seat spring stiffness or damping too high for the step" + step;
-  if (!channel.empty()) return "joint restraint stiffness or damping too high for the step" + step;
+  if (channel >= 0)
+    return std::string(model::element_type(m.element_channels[static_cast<std::size_t>(channel)].kind).hint) + step;
   return "check stiffnesses and the pulse units" + step;
 }
 }  // namespace
@@ -157,7 +155,7 @@ std::string diagnose_failure(const model::Model& m, const model::Data& d, const 
     msg << "; hint: the element's value is not finite at the start of the run: check its points and "
            "parameters for absurd values (units?)";
   else
-    msg << "; hint: " << hint_for(m, d, r, channel, r.outcome);
+    msg << "; hint: " << hint_for(m, d, r, e, r.outcome);
   return msg.str();
 }
 

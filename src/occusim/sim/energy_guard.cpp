@@ -10,13 +10,15 @@
 // hence d sqrt(T)/dt <= sqrt(M/2) A(t) and
 //   sqrt(T(t)) <= sqrt(T(0) + E_active) + sqrt(M/2) * (integral of A dt + 2 v_intrusion,max).
 // E_active is an allowance for energy the elements may inject or hold at t = 0: 1/2 M (3 m/s)^2
-// plus 10 kN times each pretensioner's retraction length. A numerical blow-up grows T
+// plus what each element type declares (forces::active_energy: 10 kN times each pretensioner's
+// retraction length), and v_intrusion the largest speed of a prescribed intrusion. A numerical blow-up grows T
 // exponentially, so the check uses a factor kFactor = 10 above this bound (a physical run stays
 // below the bound itself) and is blind only to slow, bounded errors.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "occusim/forces/elements.hpp"
 #include "occusim/sim/system.hpp"
 
 namespace occusim::sim {
@@ -24,7 +26,6 @@ namespace occusim::sim {
 namespace {
 constexpr double kFactor = 10.0;             // margin over the physical bound
 constexpr double kActiveSpeed = 3.0;         // [m/s] allowance for energy stored at t = 0
-constexpr double kPretensionerForce = 1e4;   // [N] largest force assumed of a pretensioner
 constexpr double kRotationArm = 1.0;         // [m] arm for the vehicle's angular acceleration on rotations
 
 // Kinetic energy of segment k relative to the vehicle frame [J].
@@ -36,14 +37,6 @@ double relative_kinetic_energy(const model::Model& m, const model::Data& d, std:
   const Vec3 w_rel = sd.w_IK - veh.w_IV;
   const Mat3 I_I = sd.R_IK * m.segments[k].inertia_G * sd.R_IK.transpose();
   return 0.5 * m.segments[k].mass * v_rel.squaredNorm() + 0.5 * w_rel.dot(I_I * w_rel);
-}
-
-double largest_intrusion_speed(const model::Model& m) {
-  double v = 0.0;
-  for (const auto& p : m.planes)
-    for (std::size_t i = 1; i < p.intrusion.x.size(); ++i)
-      v = std::max(v, std::abs((p.intrusion.y[i] - p.intrusion.y[i - 1]) / (p.intrusion.x[i] - p.intrusion.x[i - 1])));
-  return v;
 }
 
 // A(t) of the header comment, at the current kinematics.
@@ -68,10 +61,9 @@ EnergyTotals relative_kinetic_energy(const model::Model& m, const model::Data& d
 
 void EnergyGuard::start(const model::Model& m, const model::Data& d, double t) {
   const double mass = m.total_mass();
-  double active = 0.5 * mass * kActiveSpeed * kActiveSpeed;
-  for (const auto& b : m.belts) active += kPretensionerForce * b.pretensioner.length;
-  root_start = std::sqrt(relative_kinetic_energy(m, d).total + active);
-  speed = 2.0 * largest_intrusion_speed(m);
+  const forces::ActiveEnergy active = forces::active_energy(m);
+  root_start = std::sqrt(relative_kinetic_energy(m, d).total + 0.5 * mass * kActiveSpeed * kActiveSpeed + active.energy);
+  speed = 2.0 * active.intrusion_speed;
   half_mass_root = std::sqrt(0.5 * mass);
   t_last = t;
   a_last = frame_acceleration_bound(m, d);

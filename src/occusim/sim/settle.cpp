@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "occusim/forces/belt.hpp"
+#include "occusim/setup/fit_elements.hpp"
 
 namespace occusim::sim {
 
@@ -55,11 +55,23 @@ model::State settle_phase(const model::Model& still, const model::State& from, c
 }
 
 // Fits the belts without pretension again on the posture of s: their slack is measured there.
-void refit_slack_belts(model::Model& m, const model::State& s) {
+// Returns what could not be fitted of those belts.
+std::vector<forces::FitProblem> refit_slack_belts(model::Model& m, const model::State& s) {
   model::Model refit = m;
-  forces::set_reference_lengths(refit, s);
+  std::vector<forces::FitProblem> problems;
+  for (forces::FitProblem& p : setup::fit_elements(refit, s))
+    if (p.kind == model::ElementKind::belts && !(m.belts[static_cast<std::size_t>(p.element)].pretension > 0.0))
+      problems.push_back(std::move(p));
   for (std::size_t i = 0; i < m.belts.size(); ++i)
     if (!(m.belts[i].pretension > 0.0)) m.belts[i] = refit.belts[i];
+  return problems;
+}
+
+// The context of a problem found on the settled occupant.
+void on_settled_occupant(std::vector<forces::FitProblem>& problems) {
+  for (forces::FitProblem& p : problems)
+    p.message += " (fitted on the settled occupant, settle.fit_belts): give a shorter length, or settle.fit_belts: "
+                 "false to fit the belt on the initial posture";
 }
 
 bool any_pretension(const model::Model& m) {
@@ -77,10 +89,12 @@ SettleResult settle(const model::Model& m, const Options& opt, const SettleOptio
   RootTrack root;
   out.state = settle_phase(at_rest(m, !fit), out.state, opt, so, root, out);
   if (!out.run.completed() || !fit) return out;
-  forces::set_reference_lengths(out.model, out.state);  // buckled and snugged on the settled occupant
-  if (!any_pretension(out.model)) return out;
+  out.fit_problems = setup::fit_elements(out.model, out.state);  // buckled and snugged on the settled occupant
+  on_settled_occupant(out.fit_problems);
+  if (!out.fit_problems.empty() || !any_pretension(out.model)) return out;
   out.state = settle_phase(at_rest(out.model, true), out.state, opt, so, root, out);
-  if (out.run.completed()) refit_slack_belts(out.model, out.state);  // snug on the final posture
+  if (out.run.completed()) out.fit_problems = refit_slack_belts(out.model, out.state);  // snug on the final posture
+  on_settled_occupant(out.fit_problems);
   return out;
 }
 

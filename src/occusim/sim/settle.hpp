@@ -8,12 +8,15 @@
 // Belts are fitted to the settled occupant, as a test engineer buckles and snugs them on the
 // seated dummy (docs/belts.md "Fitting after settling"): with fit_belts, the first phase settles
 // with every belt unbuckled; then each belt's reference length is set on the settled posture from
-// its slack or pretension (forces::set_reference_lengths); if a belt is pretensioned, a second
+// its slack or pretension (setup::fit_elements); if a belt is pretensioned, a second
 // phase of the same length settles the occupant against it, and the belts without pretension are
 // fitted again on that final posture. Pretensioners never fire while settling.
 #pragma once
 #include <string>
 
+#include <vector>
+
+#include "occusim/forces/elements.hpp"
 #include "occusim/sim/run.hpp"
 
 namespace occusim::sim {
@@ -31,11 +34,13 @@ struct SettleResult {
   double pelvis_shift = 0.0;     // how far the root segment's mass centre moved [m]
   int phases = 0;                // settling runs made: 0, 1, or 2 (a pretensioned belt)
   Result run;                    // the last settling run's own result (steps, failure)
+  // What could not be fitted on the settled occupant (e.g. a belt its pretensioner would retract
+  // completely), each naming its YAML key: an error of the scenario, not a numerical failure. When
+  // not empty, settling stopped there and `model` must not be run.
+  std::vector<forces::FitProblem> fit_problems;
 };
 
 // Settles m from its initial state. Uses opt's integrator settings (not its duration or output).
-// Throws forces::BeltFitError (a std::invalid_argument) when a belt fitted on the settled occupant
-// is too short for its pretensioner (its pretensioner would retract all of its webbing).
 SettleResult settle(const model::Model& m, const Options& opt, const SettleOptions& s);
 
 }  // namespace occusim::sim

@@ -1,4 +1,4 @@
-# expect: 9: belts[0].points[1]: coincides with points[0] at the initial pose
+# expect: 9: belts[0].points[1]: coincides with points[0] on the pose the belt is fitted to
 duration: 0.1
 segments:
   - {name: torso, parent: vehicle, joint: {type: free}, mass: 30, inertia: [1, 1, 1]}

@@ -1,4 +1,4 @@
-# expect: 11: belts[0].pretensioner.length: retracts 3 m of a webbing only
+# expect: 11: belts[0].pretensioner.length: retracts 3.0000 m of a webbing only
 duration: 0.1
 segments:
   - {name: torso, parent: vehicle, joint: {type: free}, mass: 30, inertia: [1, 1, 1]}
