@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "occusim/forces/belt.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/output/injury_channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
@@ -35,7 +35,7 @@ void run_in_memory(occusim::scenario::Scenario sc) {
   namespace os = occusim;
   sc.duration = std::min(sc.duration, kFuzzMaxDuration);
   sc.settle.duration = std::min(sc.settle.duration, kFuzzMaxDuration);
-  const auto channels = os::output::channel_list(sc.model);
+  const auto channels = os::sim::channel_list(sc.model, sc.channels);
   const auto w = os::scenario::estimate_work(sc, channels.size());
   if (!os::scenario::work_limit_errors(sc, w).empty()) return;  // `occusim run` refuses these too
   if (w.steps + w.settle_steps > kFuzzMaxSteps || w.values > kFuzzMaxValues) return;
@@ -46,7 +46,7 @@ void run_in_memory(occusim::scenario::Scenario sc) {
   os::output::InjuryRecorder injury(channels, os::output::injury_channel_map(sc.model, sc.injury));
   const os::model::Model& fitted = settled.model;
   (void)os::sim::run(fitted, settled.state, opt, [&](const os::model::State& s, const os::model::Data& d) {
-    os::output::sample_finite(fitted, s, d, channels, row);
+    os::sim::sample_finite(fitted, sc.channels, s, d, channels, row);
     injury.record(row);
   });
   (void)injury.evaluate(sc.output.rate);

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 
 namespace occusim::cli {
 
@@ -43,7 +43,7 @@ std::string estimate_text(const scenario::Scenario& sc, const scenario::WorkEsti
 int check(const std::string& file, bool force) {
   const auto sc = load_or_report(file);
   if (!sc) return kExitScenario;
-  const auto work = scenario::estimate_work(*sc, output::channel_list(sc->model).size());
+  const auto work = scenario::estimate_work(*sc, sim::channel_list(sc->model, sc->channels).size());
   if (!work_within_limits(*sc, work, force)) return kExitScenario;
   std::cout << file << ": ok: " << sc->model.segments.size() << " segments, " << sc->model.nv
             << " generalized speeds, " << sc->model.total_mass() << " kg, " << sc->duration << " s\n"
@@ -54,7 +54,7 @@ int check(const std::string& file, bool force) {
 int channels(const std::string& file) {
   const auto sc = load_or_report(file);
   if (!sc) return kExitScenario;
-  for (const auto& c : output::channel_list(sc->model)) std::cout << c.header() << "\n";
+  for (const auto& c : sim::channel_list(sc->model, sc->channels)) std::cout << c.header() << "\n";
   return kExitOk;
 }
 

@@ -14,7 +14,7 @@
 #include "occusim/forces/belt.hpp"
 #include "occusim/io/files.hpp"
 #include "occusim/io/text.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/output/csv_writer.hpp"
 #include "occusim/output/plots_json.hpp"
 #include "occusim/output/injury_channels.hpp"
@@ -112,7 +112,7 @@ int run(const RunArgs& a) {
   if (!loaded) return kExitScenario;
   const scenario::Scenario& sc = *loaded;
   const model::Model& m = sc.model;
-  const auto channels = output::channel_list(m);
+  const auto channels = sim::channel_list(m, sc.channels);
   if (!work_within_limits(sc, scenario::estimate_work(sc, channels.size()), a.force))
     return kExitScenario;  // before anything is written
   const bool created_outdir = fs::create_directories(a.outdir);
@@ -152,7 +152,7 @@ int run(const RunArgs& a) {
   sim::Result r = sim::run(
       fitted, settled.state, opt,
       [&](const model::State& s, const model::Data& d) {
-        output::sample_finite(fitted, s, d, channels, row);  // throws before a non-finite row is written
+        sim::sample_finite(fitted, sc.channels, s, d, channels, row);  // throws before a non-finite row is written
         csv.write_row(row);
         injury_rec.record(row);
       },

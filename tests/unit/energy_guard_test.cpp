@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "occusim/dynamics/kinematics.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/system.hpp"
@@ -85,7 +85,7 @@ TEST(EnergyGuard, NotANumberIsLeftToTheNonFiniteCheck) {
 namespace occusim {
 namespace {
 
-// Issue 18, item 5 (review): the row itself is checked. output::sample_finite throws naming the
+// Issue 18, item 5 (review): the row itself is checked. sim::sample_finite throws naming the
 // first channel that is not finite, and a run whose observer throws it stops there, NonFinite,
 // with that channel and that sample's time, keeping only the samples before it and calling the
 // observer no more. The break at 19.6 ms falls inside a Dopri5 step (1 ms, ten samples): the
@@ -93,14 +93,14 @@ namespace {
 void expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method method) {
   auto sc = falling_box(0.05);
   sc.integrator.method = method;
-  const auto channels = output::channel_list(sc.model);
+  const auto channels = sim::channel_list(sc.model, sc.channels);
   std::vector<double> row(channels.size());
   int kept = 0, calls = 0;
   const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
     ++calls;
     model::Data broken = d;
     if (s.t >= 0.01955) broken.seg[0].a_IO.x() = std::numeric_limits<double>::infinity();  // from 19.6 ms on
-    output::sample_finite(sc.model, s, broken, channels, row);
+    sim::sample_finite(sc.model, sc.channels, s, broken, channels, row);
     ++kept;
   });
   EXPECT_EQ(r.outcome, sim::Outcome::NonFinite);

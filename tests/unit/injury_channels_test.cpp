@@ -20,7 +20,7 @@ TEST(InjuryChannels, DefaultsAreTheBuiltInOccupantsNames) {
   EXPECT_EQ(m.femur_right, "hip_right.load.force.z");
   EXPECT_DOUBLE_EQ(m.oc_offset, 0.0);
   // Every name exists among the run's channels.
-  EXPECT_NO_THROW(InjuryRecorder(channel_list(sc.model), m));
+  EXPECT_NO_THROW(InjuryRecorder(sim::channel_list(sc.model, sc.channels), m));
 }
 
 TEST(InjuryChannels, TheScenarioSectionOverridesThem) {

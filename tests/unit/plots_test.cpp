@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/output/gnuplot_script.hpp"
 #include "occusim/output/plots_json.hpp"
 #include "occusim/output/run_reader.hpp"
@@ -66,7 +66,7 @@ plots:
 TEST(Plots, DefaultListRefersOnlyToChannelsOfTheModel) {
   const auto sc = scenario::load_file(std::string(OCCUSIM_SOURCE_DIR) + "/scenarios/default.yaml");
   std::set<std::string> names;
-  for (const auto& c : output::channel_list(sc.model)) names.insert(c.name);
+  for (const auto& c : sim::channel_list(sc.model, sc.channels)) names.insert(c.name);
   std::set<std::string> plots;
   for (const auto& p : sc.plots) {
     plots.insert(p.name);
@@ -93,7 +93,7 @@ occupant:
   builtin: ucin-50th-male
   posture: {neck: [0, 12, 0], head: [0, 7, 0]}
 )", "inline.yaml");
-  const auto channels = output::channel_list(sc.model);
+  const auto channels = sim::channel_list(sc.model, sc.channels);
   int col = -1, neck = -1, head = -1;
   for (std::size_t i = 0; i < channels.size(); ++i) {
     if (channels[i].name == "head.angle.upper_torso.beta") col = static_cast<int>(i);
@@ -108,7 +108,7 @@ occupant:
   sim::run(sc.model, o, [&](const model::State& s, const model::Data& d) {
     if (!row.empty()) return;  // the initial posture only
     row.resize(channels.size());
-    output::sample(sc.model, s, d, row);
+    sim::sample(sc.model, sc.channels, s, d, row);
   });
   ASSERT_FALSE(row.empty());
   EXPECT_NEAR(row[col], row[neck] + row[head], 1e-9);

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
@@ -26,7 +26,7 @@ using units::kStandardGravity;
 
 // Every output row of a scenario's run (all channels, as the CSV holds them).
 struct Trace {
-  std::vector<output::Channel> channels;
+  std::vector<sim::Channel> channels;
   std::vector<std::vector<double>> rows;
   std::vector<std::string> warnings;
   bool completed = false;
@@ -51,7 +51,7 @@ Trace run_example(const std::string& file) {
   const scenario::Scenario sc = scenario::load_file(std::string(OCCUSIM_SOURCE_DIR) + "/scenarios/" + file);
   const model::Model& m = sc.model;
   Trace t;
-  t.channels = output::channel_list(m);
+  t.channels = sim::channel_list(m, sc.channels);
   t.mass = m.total_mass();
   for (const auto& s : m.segments) {
     t.segment_mass.push_back(s.mass);
@@ -63,7 +63,7 @@ Trace run_example(const std::string& file) {
   t.warnings = st.run.warnings;
   std::vector<double> row(t.channels.size());
   const sim::Result r = sim::run(st.model, st.state, opt, [&](const model::State& s, const model::Data& d) {
-    output::sample(st.model, s, d, row);
+    sim::sample(st.model, sc.channels, s, d, row);
     t.rows.push_back(row);
   });
   t.completed = r.completed();

@@ -14,7 +14,7 @@
 #include "occusim/forces/contact.hpp"
 #include "occusim/forces/gravity.hpp"
 #include "occusim/forces/seat.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
@@ -26,7 +26,7 @@ namespace {
 struct Cell {
   Vec3 f, n;
 };
-Cell cell(const std::vector<output::Channel>& ch, const std::vector<double>& row, const std::string& joint) {
+Cell cell(const std::vector<sim::Channel>& ch, const std::vector<double>& row, const std::string& joint) {
   Cell c;
   for (std::size_t i = 0; i < ch.size(); ++i)
     for (int a = 0; a < 3; ++a) {
@@ -70,9 +70,9 @@ TEST(JointLoads, HangingStaticChainCarriesTheWeightBelow) {
   ASSERT_TRUE(dynamics::forward_dynamics(m, s, d, dynamics::Formulation::ArticulatedBody));
   EXPECT_LT(d.udot.cwiseAbs().maxCoeff(), 1e-10);  // hanging straight: at rest stays at rest
   dynamics::joint_loads(m, s, d);
-  const auto ch = output::channel_list(m);
+  const auto ch = sim::channel_list(m, {});
   std::vector<double> row(ch.size());
-  output::sample(m, s, d, row);
+  sim::sample(m, {}, s, d, row);
   const double g = m.gravity_I.z();
   // Children hang below their joints: J211 reports the load of the lower part on the upper one,
   // so the weight below pulls with Fz > 0 (tension); the arm's weight 0.2 m ahead of j1 bends it.
@@ -117,9 +117,9 @@ TEST(JointLoads, UprightColumnIsInCompressionAndAForwardHeadInFlexion) {
   model::Data d(m);
   ASSERT_TRUE(dynamics::forward_dynamics(m, s, d, dynamics::Formulation::ArticulatedBody));
   dynamics::joint_loads(m, s, d);
-  const auto ch = output::channel_list(m);
+  const auto ch = sim::channel_list(m, {});
   std::vector<double> row(ch.size());
-  output::sample(m, s, d, row);
+  sim::sample(m, {}, s, d, row);
   const double g = m.gravity_I.z();
   const Cell top = cell(ch, row, "j2"), base = cell(ch, row, "j1");
   EXPECT_NEAR(top.f.z(), -4.0 * g, 1e-9);        // compression
@@ -142,7 +142,7 @@ void external_loads(const model::Model& m, const model::State& s, model::Data& e
 struct Load {
   Vec3 f = Vec3::Zero(), n = Vec3::Zero();
 };
-Load from_channels(const model::Model& m, const model::Data& d, const std::vector<output::Channel>& ch,
+Load from_channels(const model::Model& m, const model::Data& d, const std::vector<sim::Channel>& ch,
                    const std::vector<double>& row, std::size_t k) {
   const model::Segment& seg = m.segments[k];
   if (seg.joint == model::JointType::Free) return {};
@@ -158,12 +158,12 @@ TEST(JointLoads, EverySegmentObeysNewtonAndEulerInABeltedSledRun) {
   sim::Options o = scenario::run_options(sc);
   o.duration = 0.12;
   o.output_rate = 500.0;
-  const auto ch = output::channel_list(m);
+  const auto ch = sim::channel_list(m, {});
   std::vector<double> row(ch.size());
   model::Data e(m);
   double worst_f = 0, worst_n = 0, scale_f = 0, restraint_n = 0;
   const auto r = sim::run(m, o, [&](const model::State& s, const model::Data& d) {
-    output::sample(m, s, d, row);
+    sim::sample(m, {}, s, d, row);
     external_loads(m, s, e);
     for (std::size_t k = 0; k < m.segments.size(); ++k) {
       const model::Segment& seg = m.segments[k];

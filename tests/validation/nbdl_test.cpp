@@ -11,7 +11,7 @@
 
 #include "occusim/compare/curve.hpp"
 #include "occusim/compare/iso18571.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
@@ -32,7 +32,7 @@ struct NbdlRun {
 
 // The NBDL run of model m (the scenario's, or a variant of it).
 NbdlRun run_nbdl(const scenario::Scenario& sc, const model::Model& m) {
-  const auto channels = output::channel_list(m);
+  const auto channels = sim::channel_list(m, sc.channels);
   auto index = [&](const std::string& name) {
     const auto it = std::find_if(channels.begin(), channels.end(), [&](const auto& c) { return c.name == name; });
     EXPECT_NE(it, channels.end()) << name;
@@ -42,7 +42,7 @@ NbdlRun run_nbdl(const scenario::Scenario& sc, const model::Model& m) {
   std::vector<double> row(channels.size());
   NbdlRun out;
   const sim::Result r = sim::run(m, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
-    output::sample(m, s, d, row);
+    sim::sample(m, sc.channels, s, d, row);
     out.pitch.t.push_back(s.t), out.pitch.y.push_back(row[ip]);
     out.accel.t.push_back(s.t), out.accel.y.push_back(row[ia]);
   });

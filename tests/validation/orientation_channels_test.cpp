@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <map>
 
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
@@ -41,12 +41,12 @@ segments:
 
 std::map<std::string, double> row_at(double t) {
   const scenario::Scenario sc = scenario::load_string(kYaml, "orientation.yaml");
-  const auto channels = output::channel_list(sc.model);
+  const auto channels = sim::channel_list(sc.model, sc.channels);
   std::vector<double> row(channels.size());
   std::map<std::string, double> out;
   sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
     if (std::abs(s.t - t) > 1e-9) return;
-    output::sample(sc.model, s, d, row);
+    sim::sample(sc.model, sc.channels, s, d, row);
     for (std::size_t i = 0; i < channels.size(); ++i) out[channels[i].name] = row[i];
   });
   return out;

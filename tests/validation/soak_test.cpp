@@ -15,7 +15,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
@@ -75,11 +75,11 @@ TEST(Soak, PerturbedScenariosCompleteFiniteOrFailAsDocumented) {
     SCOPED_TRACE("run " + std::to_string(i) + ":\n" + yaml);
     scenario::Scenario sc;
     ASSERT_NO_THROW(sc = scenario::load_string(yaml, "soak.yaml", OCCUSIM_SOURCE_DIR "/scenarios"));
-    std::vector<double> row(output::channel_list(sc.model).size());
+    std::vector<double> row(sim::channel_list(sc.model, sc.channels).size());
     bool finite = true;
     long rows = 0;
     const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
-      output::sample(sc.model, s, d, row);
+      sim::sample(sc.model, sc.channels, s, d, row);
       for (double v : row) finite = finite && std::isfinite(v);
       ++rows;
     });

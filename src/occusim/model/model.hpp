@@ -96,11 +96,6 @@ struct Model {
   std::vector<ScalarChannel> element_channels;  // every element's output channels, in order
   int nw = 0;                                   // number of force-element internal states
 
-  // Segments that also get channels in the laboratory convention of head-neck sled tests (NBDL:
-  // x forward, z up, rotation about y positive in flexion); scenario `output.lab_channels`,
-  // written by output/channels.cpp.
-  std::vector<int> lab_segments;
-
   int find_segment(const std::string& name) const;  // -1 if absent
   double total_mass() const;
 };

@@ -32,7 +32,7 @@ std::vector<std::string> split_cells(const std::string& line) {
 
 // "name [unit]" -> {name, unit}; a header without brackets has an empty unit. Control characters
 // are escaped here, once (io::printable): names and units reach messages, tables and terminals.
-Channel parse_header_cell(const std::string& raw) {
+sim::Channel parse_header_cell(const std::string& raw) {
   const std::string cell = io::printable(raw);
   const auto open = cell.rfind(" [");
   if (open == std::string::npos || cell.empty() || cell.back() != ']') return {cell, ""};

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 
 namespace occusim::output {
 
 struct ChannelTable {
-  std::vector<Channel> channels;              // from the header "name [unit]"
+  std::vector<sim::Channel> channels;              // from the header "name [unit]"
   std::vector<std::vector<double>> columns;   // columns[c][row]
   std::string incomplete;                     // the reason of a "# INCOMPLETE:" line, else empty
   long header_line = 0;                       // line number of the header row (1-based)

@@ -8,7 +8,7 @@
 
 namespace occusim::output {
 
-CsvWriter::CsvWriter(std::string path, const std::vector<Channel>& channels)
+CsvWriter::CsvWriter(std::string path, const std::vector<sim::Channel>& channels)
     : path_(std::move(path)), file_(std::make_unique<io::AtomicFile>(path_)) {
   std::string header;
   for (std::size_t i = 0; i < channels.size(); ++i) {

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "occusim/io/files.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 
 namespace occusim::output {
 
 class CsvWriter {
  public:
   // Creates the temporary file and writes the header row ("name [unit]" per column). Throws std::runtime_error.
-  CsvWriter(std::string path, const std::vector<Channel>& channels);
+  CsvWriter(std::string path, const std::vector<sim::Channel>& channels);
   ~CsvWriter() = default;  // an unfinished writer removes its temporary file
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

@@ -58,7 +58,7 @@ double restraint_peak_cfc(const std::string& name, const std::string& unit) {
   return 0.0;
 }
 
-InjuryRecorder::InjuryRecorder(const std::vector<Channel>& channels, const injury::ChannelMap& map) : map_(map) {
+InjuryRecorder::InjuryRecorder(const std::vector<sim::Channel>& channels, const injury::ChannelMap& map) : map_(map) {
   std::vector<std::string> wanted;
   for (const auto* group : {&map.head_acc, &map.head_angvel, &map.chest_acc})
     for (const auto& n : *group) wanted.push_back(n);

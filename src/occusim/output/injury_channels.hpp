@@ -5,7 +5,7 @@
 
 #include "occusim/injury/evaluate.hpp"
 #include "occusim/model/model.hpp"
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/scenario.hpp"
 
 namespace occusim::output {
@@ -22,7 +22,7 @@ double restraint_peak_cfc(const std::string& name, const std::string& unit);
 class InjuryRecorder {
  public:
   // `channels`: the run's channel list (channel_list(m)); `map`: the columns to keep.
-  InjuryRecorder(const std::vector<Channel>& channels, const injury::ChannelMap& map);
+  InjuryRecorder(const std::vector<sim::Channel>& channels, const injury::ChannelMap& map);
   void record(const std::vector<double>& row);  // one output row (sample())
   // The kept columns, sampled at 1/rate from the first row's time.
   injury::TimeHistory history(double rate) const;

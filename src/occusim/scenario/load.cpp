@@ -45,13 +45,13 @@ void read_output(Reader& r, const Field& root, OutputOptions& out) {
 }
 
 // `output.lab_channels: [head, ...]`: segments that also get the laboratory-convention channels
-// (Model::lab_segments, output/channels.cpp). Read after the bodies so that names resolve.
-void read_lab_channels(Reader& r, const Field& root, model::Model& m) {
+// (sim::ChannelSpec, sim/channels.cpp). Read after the bodies so that names resolve.
+void read_lab_channels(Reader& r, const Field& root, const model::Model& m, sim::ChannelSpec& spec) {
   const auto f = r.optional(root, "output");
   const auto list = f && f->node.IsMap() ? r.optional(*f, "lab_channels") : std::nullopt;
   if (!list || !r.expect_list(*list, 1)) return;
   for (const Field& item : r.items(*list))
-    if (const auto k = detail::read_segment_ref(r, item, m)) m.lab_segments.push_back(*k);
+    if (const auto k = detail::read_segment_ref(r, item, m)) spec.lab_segments.push_back(*k);
 }
 
 // RK4 samples the output on its own step grid, so the step must divide the output interval.
@@ -241,8 +241,8 @@ void read_sections(Reader& r, const Field& root, Scenario& sc, bool fit) {
   detail::read_injury(r, root, sc.model, sc.injury);
   model::finalize_elements(sc.model);
   if (fit && r.error_count() == 0) fit_elements(r, sc, sc.model);
-  read_lab_channels(r, root, sc.model);
-  detail::read_plots(r, root, sc.model, sc.plots);
+  read_lab_channels(r, root, sc.model, sc.channels);
+  detail::read_plots(r, root, sc.model, sc.channels, sc.plots);
 }
 
 // An error about a name the missing bodies might have had (follows from theirs, not a mistake).

@@ -66,7 +66,8 @@ OCCUSIM_FORCE_ELEMENTS(OCCUSIM_DECLARE_READ)
 // >= 0 and at most the smaller half-width (load_planes.cpp).
 void read_edge_width(Reader& r, const Field& bounds, double half_u, double half_v, double& out);
 // `plots:` (load_plots.cpp), read last: channel names are checked against the finished model's.
-void read_plots(Reader& r, const Field& root, const model::Model& m, std::vector<PlotSpec>& out);
+void read_plots(Reader& r, const Field& root, const model::Model& m, const sim::ChannelSpec& spec,
+                std::vector<PlotSpec>& out);
 // `injury:` (load_injury.cpp): segment and joint names for the injury criteria.
 void read_injury(Reader& r, const Field& root, const model::Model& m, InjurySpec& out);
 

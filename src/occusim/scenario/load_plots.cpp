@@ -17,7 +17,7 @@
 #include <numbers>
 #include <set>
 
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 #include "occusim/scenario/load_parts.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/math/units.hpp"
@@ -52,8 +52,8 @@ std::string conversions_from(const std::string& from) {
 struct ChannelIndex {
   std::vector<std::string> names;
   std::map<std::string, std::string> unit_of;
-  explicit ChannelIndex(const model::Model& m) {
-    for (const auto& c : output::channel_list(m)) {
+  ChannelIndex(const model::Model& m, const sim::ChannelSpec& spec) {
+    for (const auto& c : sim::channel_list(m, spec)) {
       names.push_back(c.name);
       unit_of[c.name] = c.unit;
     }
@@ -154,14 +154,15 @@ std::optional<PlotSpec> read_plot(Reader& r, const Field& f, const ChannelIndex&
 
 namespace detail {
 
-void read_plots(Reader& r, const Field& root, const model::Model& m, std::vector<PlotSpec>& out) {
+void read_plots(Reader& r, const Field& root, const model::Model& m, const sim::ChannelSpec& spec,
+                std::vector<PlotSpec>& out) {
   const auto f = r.optional(root, "plots");
   if (!f) {
-    out = default_plots(m);
+    out = default_plots(m, spec);
     return;
   }
   if (!r.expect_list(*f)) return;
-  const ChannelIndex ix(m);
+  const ChannelIndex ix(m, spec);
   std::set<std::string> names;
   for (const Field& item : r.items(*f)) {
     const auto p = read_plot(r, item, ix);
@@ -178,8 +179,8 @@ void read_plots(Reader& r, const Field& root, const model::Model& m, std::vector
 
 }  // namespace detail
 
-std::vector<PlotSpec> default_plots(const model::Model& m) {
-  const ChannelIndex ix(m);
+std::vector<PlotSpec> default_plots(const model::Model& m, const sim::ChannelSpec& spec) {
+  const ChannelIndex ix(m, spec);
   const auto series = [&](std::vector<PlotAxis> ys) {
     std::vector<PlotAxis> kept;
     for (auto& a : ys)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "occusim/model/model.hpp"
+#include "occusim/sim/channels.hpp"
 
 namespace occusim::scenario {
 
@@ -80,10 +81,11 @@ struct Scenario {
   model::Model model;  // built: model::build() has run and succeeded
   IntegratorOptions integrator;
   OutputOptions output;
+  sim::ChannelSpec channels;  // what the run's channels include beyond every model's (`output.lab_channels`)
   SettleSpec settle;
   InjurySpec injury;
   double duration = 0.0;  // simulated time [s]
-  std::vector<PlotSpec> plots;  // the file's `plots:`, else default_plots(model) (load_plots.cpp)
+  std::vector<PlotSpec> plots;  // the file's `plots:`, else default_plots(model, channels) (load_plots.cpp)
   // Where every key and list item of the file is, by YAML key path ("belts[0].pretensioner.length"),
   // for the checks made after loading: the work estimate (work_estimate.hpp) and the belts fitted
   // on the settled occupant (setup/fit_elements.hpp); a key left at its default is absent.
@@ -113,7 +115,7 @@ Scenario load_file(const std::string& path);
 // The figures of a scenario without `plots:`: vehicle pulse, head and chest acceleration, belt
 // forces, seat-pan force, head pitch and excursion relative to the vehicle (those whose channels
 // the model has).
-std::vector<PlotSpec> default_plots(const model::Model& m);
+std::vector<PlotSpec> default_plots(const model::Model& m, const sim::ChannelSpec& spec);
 
 Scenario load_string(const std::string& yaml_text, const std::string& file_name_for_messages,
                      const std::string& base_dir_for_csv = ".");

@@ -43,7 +43,7 @@ struct WorkEstimate {
   double pulse_points = 0.0;  // points of the pulse tables (breakpoints), after resampling
 };
 
-// The estimate for a loaded scenario with `columns` output channels (output::channel_list).
+// The estimate for a loaded scenario with `columns` output channels (sim::channel_list).
 WorkEstimate estimate_work(const Scenario& sc, std::size_t columns);
 
 // One diagnostic per limit exceeded, at the key most out of the ordinary (the message names the

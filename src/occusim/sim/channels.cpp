@@ -1,4 +1,4 @@
-#include "occusim/output/channels.hpp"
+#include "occusim/sim/channels.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "occusim/math/units.hpp"
 #include "occusim/sim/run.hpp"
 
-namespace occusim::output {
+namespace occusim::sim {
 
 using model::Data;
 using model::Model;
@@ -58,12 +58,12 @@ int grandparent(const Model& m, const model::Segment& seg) {
   return seg.parent < 0 ? -1 : m.segments[seg.parent].parent;
 }
 
-bool is_lab_segment(const Model& m, std::ptrdiff_t k) {
-  return std::find(m.lab_segments.begin(), m.lab_segments.end(), static_cast<int>(k)) != m.lab_segments.end();
+bool is_lab_segment(const ChannelSpec& spec, std::ptrdiff_t k) {
+  return std::find(spec.lab_segments.begin(), spec.lab_segments.end(), static_cast<int>(k)) != spec.lab_segments.end();
 }
 
 // Laboratory convention of the head-neck sled tests (NBDL, Ewing & Thomas 1972; the data of
-// ../shared/validation/nbdl-15g): x forward, z UP, rotation about y positive in flexion, in the
+// validation/data/nbdl-15g): x forward, z UP, rotation about y positive in flexion, in the
 // inertial frame R. From SAE J211 (z down): x_lab = x, z_lab = -z, flexion = -beta for planar
 // motion (a rotation +b about y right is -b about y left). Position from R's origin (the vehicle
 // origin at t = 0, i.e. T1's start for the NBDL scenario). Accelerations kinematic, like all others.
@@ -84,7 +84,7 @@ void push_lab(const model::SegmentData& sd, const Vec3& angles_I_deg, std::vecto
 
 }  // namespace
 
-std::vector<Channel> channel_list(const Model& m) {
+std::vector<Channel> channel_list(const Model& m, const ChannelSpec& spec) {
   std::vector<Channel> c;
   c.push_back({"time", "s"});
   add3(c, "vehicle.pos.inertial", "m");
@@ -99,9 +99,9 @@ std::vector<Channel> channel_list(const Model& m) {
     // beta is pitch about y for planar motion). The report and the NBDL comparison read these.
     for (const char* a : kAngles) c.push_back({seg.name + ".angle.veh." + a, "deg"});
     // The same relative to the inertial frame R (the laboratory when the vehicle is a moving base
-    // such as NBDL's T1), and, for `output.lab_channels`, the laboratory convention (lab_channels()).
+    // such as NBDL's T1), and, for `output.lab_channels`, the laboratory convention (add_lab).
     for (const char* a : kAngles) c.push_back({seg.name + ".angle.inertial." + a, "deg"});
-    if (is_lab_segment(m, &seg - m.segments.data())) add_lab(c, seg.name);
+    if (is_lab_segment(spec, &seg - m.segments.data())) add_lab(c, seg.name);
     add3(c, seg.name + ".angvel.local", "rad/s");
     add3(c, seg.name + ".angacc.local", "rad/s^2");
   }
@@ -124,7 +124,7 @@ std::vector<Channel> channel_list(const Model& m) {
   return c;
 }
 
-void sample(const Model& m, const model::State& s, const Data& d, std::vector<double>& row) {
+void sample(const Model& m, const ChannelSpec& spec, const model::State& s, const Data& d, std::vector<double>& row) {
   const auto& veh = d.vehicle;
   const Mat3 R_VI = veh.R_IV.transpose();
   std::size_t i = 0;
@@ -140,7 +140,7 @@ void sample(const Model& m, const model::State& s, const Data& d, std::vector<do
     push3(math::bryant_angles(R_VI * sd.R_IK) * kDegPerRad, row, i);
     const Vec3 angles_I = math::bryant_angles(sd.R_IK) * kDegPerRad;
     push3(angles_I, row, i);
-    if (is_lab_segment(m, &sd - d.seg.data())) push_lab(sd, angles_I, row, i);
+    if (is_lab_segment(spec, &sd - d.seg.data())) push_lab(sd, angles_I, row, i);
     push3(sd.R_IK.transpose() * sd.w_IK, row, i);
     push3(sd.R_IK.transpose() * sd.alpha_IK, row, i);
   }
@@ -163,11 +163,11 @@ void sample(const Model& m, const model::State& s, const Data& d, std::vector<do
   for (int e = 0; e < d.element_out.size(); ++e) row[i++] = d.element_out[e];
 }
 
-void sample_finite(const Model& m, const model::State& s, const Data& d, const std::vector<Channel>& channels,
-                   std::vector<double>& row) {
-  sample(m, s, d, row);
+void sample_finite(const Model& m, const ChannelSpec& spec, const model::State& s, const Data& d,
+                   const std::vector<Channel>& channels, std::vector<double>& row) {
+  sample(m, spec, s, d, row);
   for (std::size_t i = 0; i < row.size(); ++i)
-    if (!std::isfinite(row[i])) throw sim::NonFiniteSample{i < channels.size() ? channels[i].name : "?"};
+    if (!std::isfinite(row[i])) throw NonFiniteSample{i < channels.size() ? channels[i].name : "?"};
 }
 
-}  // namespace occusim::output
+}  // namespace occusim::sim
