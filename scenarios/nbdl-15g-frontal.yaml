@@ -1,7 +1,8 @@
 # NBDL 15 g frontal sled runs with human volunteers: the head-neck response (issue 8,
 # docs/validation.md). US Naval Biodynamics Laboratory, Ewing & Thomas (1972), seven subjects; the
 # point-wise mean of their records as packaged with ARCGen (Hartlen & Cronin 2022), in
-# ../shared/validation/nbdl-15g/ (README.md there; path below relative to this file).
+# validation/data/nbdl-15g/ (README.md there; GPL-3.0, LICENSE-NOTICE.md there; the csv: path below
+# is relative to this file).
 #
 # The "vehicle" is the first thoracic vertebra (T1): its measured motion in the laboratory drives
 # a head-neck model, and the head's computed motion is compared with the measured one.
@@ -40,7 +41,7 @@ vehicle:
   pulse:
     time_unit: ms
     axes: inertial              # x, z in laboratory axes although T1 rotates
-    csv: ../../shared/validation/nbdl-15g/nbdl15g_t1_and_head.csv
+    csv: ../validation/data/nbdl-15g/nbdl15g_t1_and_head.csv
     time_column: t_ms
     x: {unit: g, column: T1_XAccel_avg}
     z: {unit: g, column: T1_ZAccel_avg, scale: -1}

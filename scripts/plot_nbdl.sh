@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 occusim="${1:-build}/occusim"
-data=../shared/validation/nbdl-15g/nbdl15g_t1_and_head.csv
+data=validation/data/nbdl-15g/nbdl15g_t1_and_head.csv
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$occusim" run -q scenarios/nbdl-15g-frontal.yaml -o "$out"

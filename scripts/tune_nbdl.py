@@ -18,7 +18,7 @@ import json, math, os, re, subprocess, sys, tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(ROOT, "scenarios", "nbdl-15g-frontal.yaml")
 OCCUPANT = os.path.join(ROOT, "data", "occupants", "ucin-50th-male.yaml")
-DATA = os.path.join(ROOT, "..", "shared", "validation", "nbdl-15g", "nbdl15g_t1_and_head.csv")
+DATA = os.path.join(ROOT, "validation", "data", "nbdl-15g", "nbdl15g_t1_and_head.csv")
 BEGIN, END = "# >>> tuned restraints (scripts/tune_nbdl.py)\n", "# <<< tuned restraints\n"
 G_MOMENT = 4.2139 * 9.80665 * 0.015  # N m: gravity on the head about the pivots, upright start
 

@@ -245,8 +245,8 @@ segments:
 #        split between the two joints in series in proportion to their ranges (44 and 36 deg);
 #   [NB] neck flexion/extension (lower_neck, head_neck): the stiffening law, damping, flexion limits
 #        (40 and 32 deg from the zero posture) and stops calibrated on the NBDL 15 g frontal volunteer
-#        runs (Ewing & Thomas 1972; docs/validation.md, scenarios/nbdl-15g-frontal.yaml, written by
-#        scripts/tune_nbdl.py), with `neutral_deg: hold`: the spring holds the head against gravity
+#        runs (Ewing & Thomas 1972; data: validation/data/nbdl-15g; docs/validation.md,
+#        scenarios/nbdl-15g-frontal.yaml, written by scripts/tune_nbdl.py), with `neutral_deg: hold`: the spring holds the head against gravity
 #        in the initial posture, as the calibration's neutral angle does (muscle tone);
 #   [GO] elbow and shoulder flexion: the postural stiffness and viscosity of Gomi & Osu (1998), J
 #        Neurosci 18:8965-8978, Tables 2 and 3 (read in secondary copies, docs/joint-restraints.md),

@@ -1,7 +1,8 @@
 // Validation against human volunteers (issue 8, docs/validation.md): the NBDL 15 g frontal
 // head-neck scenario, driven by the volunteers' mean T1 motion, against their mean head pitch.
-// Data: ../shared/validation/nbdl-15g (Ewing & Thomas 1972, via ARCGen); the test is skipped,
-// saying so, when that directory is absent.
+// Data: validation/data/nbdl-15g in the repository (Ewing & Thomas 1972, packaged by ARCGen,
+// GPL-3.0: LICENSE-NOTICE.md there). They ship with every clone, so a missing file is a failure,
+// never a skip.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,8 +24,8 @@ namespace occusim {
 namespace {
 
 const std::string kScenario = std::string(OCCUSIM_SOURCE_DIR) + "/scenarios/nbdl-15g-frontal.yaml";
-const fs::path kNbdlDir = fs::path(OCCUSIM_SOURCE_DIR) / ".." / "shared" / "validation" / "nbdl-15g" /
-                       "nbdl15g_t1_and_head.csv";
+const fs::path kNbdlDir = fs::path(OCCUSIM_SOURCE_DIR) / "validation" / "data" / "nbdl-15g";
+const fs::path kNbdlCsv = kNbdlDir / "nbdl15g_t1_and_head.csv";
 
 struct NbdlRun {
   compare::Curve pitch, accel;  // head.lab.flexion [deg], head.cg.lab.acc.x [m/s^2]
@@ -51,7 +52,7 @@ NbdlRun run_nbdl(const scenario::Scenario& sc, const model::Model& m) {
 }
 
 compare::Curve data(const std::string& column, double scale) {
-  compare::Curve c = compare::read_curve(kNbdlDir.string(), column, "t_ms");
+  compare::Curve c = compare::read_curve(kNbdlCsv.string(), column, "t_ms");
   for (double& t : c.t) t *= 1e-3;
   for (double& y : c.y) y *= scale;
   return c;
@@ -80,7 +81,7 @@ void expect_volunteers_head_pitch(const NbdlRun& m) {
 }
 
 TEST(Nbdl15g, HeadPitchPeakWithinOneSdAndIsoRatingGood) {
-  if (!fs::exists(kNbdlDir)) GTEST_SKIP() << "NBDL data not found at " << kNbdlDir << " (../shared/validation/nbdl-15g)";
+  ASSERT_TRUE(fs::is_regular_file(kNbdlCsv)) << "NBDL data missing: " << kNbdlCsv << " (part of the repository)";
   const scenario::Scenario sc = scenario::load_file(kScenario);
   expect_volunteers_head_pitch(run_nbdl(sc, sc.model));
 }
@@ -93,7 +94,7 @@ TEST(Nbdl15g, HeadPitchPeakWithinOneSdAndIsoRatingGood) {
 // the NBDL model's revolute coordinate. Kept from the NBDL model: each axis's neutral angle (both
 // hold the head against gravity in their own start posture: the built-in by `neutral_deg: hold`).
 TEST(Nbdl15g, BuiltinOccupantsNeckFlexionMeetsTheSameCriteria) {
-  if (!fs::exists(kNbdlDir)) GTEST_SKIP() << "NBDL data not found at " << kNbdlDir << " (../shared/validation/nbdl-15g)";
+  ASSERT_TRUE(fs::is_regular_file(kNbdlCsv)) << "NBDL data missing: " << kNbdlCsv << " (part of the repository)";
   const scenario::Scenario sc = scenario::load_file(kScenario);
   const scenario::Scenario occupant = scenario::load_string("duration: 0.1\noccupant: {builtin: ucin-50th-male}\n", "o.yaml");
   model::Model m = sc.model;
