@@ -47,9 +47,9 @@ void BM_Run200ms_Occupant12(benchmark::State& st) {
   sim::Options o;
   o.duration = 0.2;
   o.output_rate = 10000.0;
-  o.rtol = sc.integrator.rtol;
-  o.atol = sc.integrator.atol;
-  o.max_step = sc.integrator.max_step;
+  o.rtol = sc.run.rtol;
+  o.atol = sc.run.atol;
+  o.max_step = sc.run.max_step;
   long steps = 0;
   for (auto _ : st) {
     const sim::Result r = sim::run(sc.model, o, {});

@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 
 #include "occusim/dynamics/forward_dynamics.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 #include "occusim/sim/settle.hpp"
@@ -18,12 +17,12 @@ const scenario::Scenario& restrained() {
   return sc;
 }
 
-sim::Options options(const scenario::Scenario& sc) { return scenario::run_options(sc); }
+sim::Options options(const scenario::Scenario& sc) { return sc.run; }
 
 // The settled occupant (the seat and belt loaded, the belt fitted to it), computed once.
 const sim::SettleResult& settled() {
   static const sim::SettleResult s =
-      sim::settle(restrained().model, options(restrained()), scenario::settle_options(restrained()));
+      sim::settle(restrained().model, options(restrained()), restrained().settle);
   return s;
 }
 

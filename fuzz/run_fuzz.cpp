@@ -14,7 +14,6 @@
 #include "occusim/forces/belt.hpp"
 #include "occusim/sim/channels.hpp"
 #include "occusim/output/injury_channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/scenario/work_estimate.hpp"
 #include "occusim/sim/run.hpp"
@@ -33,14 +32,14 @@ constexpr double kFuzzMaxDuration = 0.02;
 
 void run_in_memory(occusim::scenario::Scenario sc) {
   namespace os = occusim;
-  sc.duration = std::min(sc.duration, kFuzzMaxDuration);
+  sc.run.duration = std::min(sc.run.duration, kFuzzMaxDuration);
   sc.settle.duration = std::min(sc.settle.duration, kFuzzMaxDuration);
   const auto channels = os::sim::channel_list(sc.model, sc.channels);
   const auto w = os::scenario::estimate_work(sc, channels.size());
   if (!os::scenario::work_limit_errors(sc, w).empty()) return;  // `occusim run` refuses these too
   if (w.steps + w.settle_steps > kFuzzMaxSteps || w.values > kFuzzMaxValues) return;
-  os::sim::Options opt = os::scenario::run_options(sc);
-  os::sim::SettleResult settled = os::sim::settle(sc.model, opt, os::scenario::settle_options(sc));
+  os::sim::Options opt = os::sc.run;
+  os::sim::SettleResult settled = os::sim::settle(sc.model, opt, os::sc.settle);
   if (!settled.run.completed() || !settled.fit_problems.empty()) return;  // `occusim run` stops there too
   std::vector<double> row(channels.size());
   os::output::InjuryRecorder injury(channels, os::output::injury_channel_map(sc.model, sc.injury));
@@ -49,7 +48,7 @@ void run_in_memory(occusim::scenario::Scenario sc) {
     os::sim::sample_finite(fitted, sc.channels, s, d, channels, row);
     injury.record(row);
   });
-  (void)injury.evaluate(sc.output.rate);
+  (void)injury.evaluate(sc.run.output_rate);
 }
 
 }  // namespace

@@ -27,15 +27,15 @@ namespace {
 
 // "work: 20000 steps (rk4 at step 1e-05 s) + 0 settling steps; output 201 rows x 62 columns ..." (issue 18, item 9).
 std::string estimate_text(const scenario::Scenario& sc, const scenario::WorkEstimate& w) {
-  const bool rk4 = sc.integrator.method == scenario::IntegratorOptions::Method::Rk4;
+  const bool rk4 = sc.run.method == sim::Options::Method::Rk4;
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "work: %s%.6g steps (%s %g s) + %.6g settling steps; output %.6g rows x %.6g columns = %.4g "
                 "values, about %.3g MB of CSV; memory for dense matrices %.3g MB (%s); pulse %.6g points",
                 rk4 ? "" : "at least ", w.steps, rk4 ? "rk4 at step" : "dopri5 at max_step",
-                rk4 ? sc.integrator.step : sc.integrator.max_step, w.settle_steps, w.rows, w.columns, w.values,
+                rk4 ? sc.run.rk4_step : sc.run.max_step, w.settle_steps, w.rows, w.columns, w.values,
                 w.output_bytes / 1e6, w.dense_bytes / 1e6,
-                sc.integrator.formulation == scenario::IntegratorOptions::Formulation::Kane ? "kane" : "aba",
+                sc.run.formulation == dynamics::Formulation::Kane ? "kane" : "aba",
                 w.pulse_points);
   return buf;
 }
@@ -46,7 +46,7 @@ int check(const std::string& file, bool force) {
   const auto work = scenario::estimate_work(*sc, sim::channel_list(sc->model, sc->channels).size());
   if (!work_within_limits(*sc, work, force)) return kExitScenario;
   std::cout << file << ": ok: " << sc->model.segments.size() << " segments, " << sc->model.nv
-            << " generalized speeds, " << sc->model.total_mass() << " kg, " << sc->duration << " s\n"
+            << " generalized speeds, " << sc->model.total_mass() << " kg, " << sc->run.duration << " s\n"
             << estimate_text(*sc, work) << "\n";
   return kExitOk;
 }

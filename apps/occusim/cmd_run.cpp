@@ -21,7 +21,6 @@
 #include "occusim/output/model_json.hpp"
 #include "occusim/output/report.hpp"
 #include "occusim/output/summary.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/sim/run.hpp"
 #include "occusim/sim/settle.hpp"
 
@@ -88,7 +87,7 @@ int report_settle_failure(const RunArgs& a, const scenario::Scenario& sc, sim::R
                      : "settling failed: " + fail.message;
   fail.t_end = 0.0;
   csv.finish(fail.message);
-  const output::RunInfo info{a.file, "channels.csv", 0, columns, sc.output.rate, sc.duration, 0.0};
+  const output::RunInfo info{a.file, "channels.csv", 0, columns, sc.run.output_rate, sc.run.duration, 0.0};
   write_outputs(a, sc, fail, info, nullptr);
   std::cerr << a.file << ": " << fail.message << "\n";
   return incomplete_exit_code(fail);
@@ -97,7 +96,7 @@ int report_settle_failure(const RunArgs& a, const scenario::Scenario& sc, sim::R
 // Settles the occupant; what cannot be fitted on the settled occupant (a belt its pretensioner
 // would retract completely) is an error of the scenario (exit 2), reported at its key.
 std::optional<sim::SettleResult> settle_or_report(const scenario::Scenario& sc, const sim::Options& opt) {
-  sim::SettleResult settled = sim::settle(sc.model, opt, scenario::settle_options(sc));
+  sim::SettleResult settled = sim::settle(sc.model, opt, sc.settle);
   if (settled.fit_problems.empty()) return settled;
   for (const forces::FitProblem& p : settled.fit_problems) {
     scenario::Diagnostic d = scenario::site(sc, p.key);
@@ -129,7 +128,7 @@ int run(const RunArgs& a) {
   std::vector<double> row(channels.size());
   output::InjuryRecorder injury_rec(channels, output::injury_channel_map(m, sc.injury));
   const auto t0 = std::chrono::steady_clock::now();
-  sim::Options opt = scenario::run_options(sc);
+  sim::Options opt = sc.run;
   opt.stop = stop.flag();
   std::optional<sim::SettleResult> fit = settle_or_report(sc, opt);
   if (!fit) {
@@ -147,7 +146,7 @@ int run(const RunArgs& a) {
   if (sc.settle.duration > 0.0 && !a.quiet)
     std::cout << "occusim: settled for " << sc.settle.duration << " s: pelvis moved " << settled.pelvis_shift
               << " m, largest remaining speed " << settled.residual_speed << "\n";
-  ProgressBar bar(sc.duration, !a.quiet);
+  ProgressBar bar(sc.run.duration, !a.quiet);
   const model::Model& fitted = settled.model;  // the belts fitted to the settled occupant
   sim::Result r = sim::run(
       fitted, settled.state, opt,
@@ -163,8 +162,8 @@ int run(const RunArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   csv.finish(r.completed() ? "" : r.message);
   const output::RunInfo info{a.file, "channels.csv", csv.rows(), static_cast<long>(channels.size()),
-                             sc.output.rate, sc.duration, wall};
-  const injury::Evaluation criteria = injury_rec.evaluate(sc.output.rate);
+                             sc.run.output_rate, sc.run.duration, wall};
+  const injury::Evaluation criteria = injury_rec.evaluate(sc.run.output_rate);
   write_outputs(a, sc, r, info, &criteria);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
   if (!r.completed()) {

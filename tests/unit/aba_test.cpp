@@ -1,5 +1,5 @@
 // The articulated-body fast path against Kane's equations (the reference) on random trees with
-// every joint type, random loads and a translating, rotating vehicle (DESIGN.md decision 2).
+// every joint type, random loads and a translating, rotating vehicle (docs/architecture.md decision 2).
 #include <gtest/gtest.h>
 
 #include <random>

@@ -9,7 +9,6 @@
 
 #include "occusim/dynamics/kinematics.hpp"
 #include "occusim/sim/channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/system.hpp"
 #include "occusim/math/units.hpp"
@@ -30,7 +29,7 @@ segments:
 TEST(EnergyGuard, FreeFallCompletesAndRelativeEnergyIsHalfMVSquared) {
   const auto sc = falling_box(2.0);
   double t_last = 0.0, energy_last = 0.0;
-  const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+  const sim::Result r = sim::run(sc.model, sc.run, [&](const model::State& s, const model::Data& d) {
     t_last = s.t;
     energy_last = sim::relative_kinetic_energy(sc.model, d).total;
   });
@@ -90,13 +89,13 @@ namespace {
 // with that channel and that sample's time, keeping only the samples before it and calling the
 // observer no more. The break at 19.6 ms falls inside a Dopri5 step (1 ms, ten samples): the
 // second review found the Dopri5 loop went on emitting the step's later samples.
-void expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method method) {
+void expect_stop_at_the_broken_sample(sim::Options::Method method) {
   auto sc = falling_box(0.05);
-  sc.integrator.method = method;
+  sc.run.method = method;
   const auto channels = sim::channel_list(sc.model, sc.channels);
   std::vector<double> row(channels.size());
   int kept = 0, calls = 0;
-  const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+  const sim::Result r = sim::run(sc.model, sc.run, [&](const model::State& s, const model::Data& d) {
     ++calls;
     model::Data broken = d;
     if (s.t >= 0.01955) broken.seg[0].a_IO.x() = std::numeric_limits<double>::infinity();  // from 19.6 ms on
@@ -113,11 +112,11 @@ void expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method method
 }
 
 TEST(FiniteOutput, ObserverThatFindsANonFiniteRowStopsTheRunThereDopri5) {
-  expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method::Dopri5);
+  expect_stop_at_the_broken_sample(sim::Options::Method::Dopri5);
 }
 
 TEST(FiniteOutput, ObserverThatFindsANonFiniteRowStopsTheRunThereRk4) {
-  expect_stop_at_the_broken_sample(scenario::IntegratorOptions::Method::Rk4);
+  expect_stop_at_the_broken_sample(sim::Options::Method::Rk4);
 }
 
 }  // namespace

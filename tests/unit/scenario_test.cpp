@@ -45,8 +45,8 @@ TEST(Scenario, TwoSegmentsMapGeometryInertiaAndInitialState) {
   const Scenario sc = load_file((kData / "scenarios" / "two_segments.yaml").string());
   const model::Model& m = sc.model;
   EXPECT_EQ(m.title, "Two bodies");
-  EXPECT_DOUBLE_EQ(sc.duration, 0.1);
-  EXPECT_EQ(sc.integrator.method, IntegratorOptions::Method::Rk4);
+  EXPECT_DOUBLE_EQ(sc.run.duration, 0.1);
+  EXPECT_EQ(sc.run.method, sim::Options::Method::Rk4);
   expect_vec(m.gravity_I, {0, 0, 9.81});
   ASSERT_EQ(m.segments.size(), 2u);
   EXPECT_EQ(m.nq, 7 + 4);
@@ -148,9 +148,9 @@ TEST(Scenario, BuiltinOccupantWithPositionPostureAndExtraBody) {
 TEST(Scenario, DefaultsAndGravityOff) {
   const Scenario sc = load_string(std::string("duration: 0.5\ngravity: off\n") + kOneBox, "d.yaml");
   expect_vec(sc.model.gravity_I, {0, 0, 0});
-  EXPECT_EQ(sc.integrator.method, IntegratorOptions::Method::Dopri5);
-  EXPECT_DOUBLE_EQ(sc.integrator.rtol, 1e-6);
-  EXPECT_DOUBLE_EQ(sc.output.rate, 10000.0);  // 10 kHz: enough for CFC 1000 (docs/injury.md)
+  EXPECT_EQ(sc.run.method, sim::Options::Method::Dopri5);
+  EXPECT_DOUBLE_EQ(sc.run.rtol, 1e-6);
+  EXPECT_DOUBLE_EQ(sc.run.output_rate, 10000.0);  // 10 kHz: enough for CFC 1000 (docs/injury.md)
   EXPECT_EQ(sc.file, "d.yaml");
   const model::Segment& s = sc.model.segments[0];
   EXPECT_EQ(s.joint_name, "box_joint");

@@ -270,7 +270,7 @@ TEST(BeltPhysics, Belted50thOnTheSledIsHeldBack) {
   const model::Model& m = sc.model;
   const model::Belt& b = m.belts.at(0);
   sim::Options o;
-  o.duration = sc.duration;
+  o.duration = sc.run.duration;
   o.output_rate = 1000.0;
   double peak = 0.0, first = -1.0, x0 = 0.0, excursion = 0.0;
   const auto r = sim::run(m, o, [&](const model::State& s, const model::Data& d) {

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "occusim/sim/channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 #include "occusim/sim/settle.hpp"
@@ -57,8 +56,8 @@ Trace run_example(const std::string& file) {
     t.segment_mass.push_back(s.mass);
     t.segment_name.push_back(s.name);
   }
-  const sim::Options opt = scenario::run_options(sc);
-  const sim::SettleResult st = sim::settle(m, opt, scenario::settle_options(sc));
+  const sim::Options opt = sc.run;
+  const sim::SettleResult st = sim::settle(m, opt, sc.settle);
   EXPECT_TRUE(st.run.completed()) << file << ": settling: " << st.run.message;
   t.warnings = st.run.warnings;
   std::vector<double> row(t.channels.size());

@@ -15,7 +15,6 @@
 #include "occusim/forces/gravity.hpp"
 #include "occusim/forces/seat.hpp"
 #include "occusim/sim/channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 
@@ -155,7 +154,7 @@ TEST(JointLoads, EverySegmentObeysNewtonAndEulerInABeltedSledRun) {
   scenario::Scenario sc = scenario::load_file(std::string(OCCUSIM_SOURCE_DIR) + "/scenarios/default.yaml");
   const model::Model& m = sc.model;
   ASSERT_FALSE(m.joint_restraints.empty());
-  sim::Options o = scenario::run_options(sc);
+  sim::Options o = sc.run;
   o.duration = 0.12;
   o.output_rate = 500.0;
   const auto ch = sim::channel_list(m, {});

@@ -13,7 +13,6 @@
 #include "occusim/compare/curve.hpp"
 #include "occusim/compare/iso18571.hpp"
 #include "occusim/sim/channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 #include "../support/small_models.hpp"
@@ -42,7 +41,7 @@ NbdlRun run_nbdl(const scenario::Scenario& sc, const model::Model& m) {
   const std::size_t ip = index("head.lab.flexion"), ia = index("head.cg.lab.acc.x");
   std::vector<double> row(channels.size());
   NbdlRun out;
-  const sim::Result r = sim::run(m, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+  const sim::Result r = sim::run(m, sc.run, [&](const model::State& s, const model::Data& d) {
     sim::sample(m, sc.channels, s, d, row);
     out.pitch.t.push_back(s.t), out.pitch.y.push_back(row[ip]);
     out.accel.t.push_back(s.t), out.accel.y.push_back(row[ia]);

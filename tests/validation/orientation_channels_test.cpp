@@ -7,7 +7,6 @@
 #include <map>
 
 #include "occusim/sim/channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 
@@ -44,7 +43,7 @@ std::map<std::string, double> row_at(double t) {
   const auto channels = sim::channel_list(sc.model, sc.channels);
   std::vector<double> row(channels.size());
   std::map<std::string, double> out;
-  sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+  sim::run(sc.model, sc.run, [&](const model::State& s, const model::Data& d) {
     if (std::abs(s.t - t) > 1e-9) return;
     sim::sample(sc.model, sc.channels, s, d, row);
     for (std::size_t i = 0; i < channels.size(); ++i) out[channels[i].name] = row[i];

@@ -11,7 +11,6 @@
 
 #include "occusim/math/rotations.hpp"
 #include "occusim/model/motion_history.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 #include "occusim/math/units.hpp"
@@ -66,7 +65,7 @@ std::vector<BoxSample> run_box(const std::string& pulse_yaml, const fs::path& di
                            "inertia: [0.01, 0.01, 0.01]}\n";
   const scenario::Scenario sc = scenario::load_string(yaml, "motion.yaml", dir.string());
   std::vector<BoxSample> out;
-  const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+  const sim::Result r = sim::run(sc.model, sc.run, [&](const model::State& s, const model::Data& d) {
     out.push_back({s.t, d.vehicle.p_IV, d.vehicle.v_IV, d.vehicle.a_IV, math::bryant_angles(d.vehicle.R_IV)[1] * 180 / kPi});
   });
   EXPECT_TRUE(r.completed()) << r.message;

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "occusim/forces/belt.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/settle.hpp"
 
@@ -64,7 +63,7 @@ TEST(Settle, PretensionerLongerThanTheSettledBeltIsReportedWithItsLength) {
   const scenario::Diagnostic at = scenario::site(sc, "belts[0].pretensioner.length");
   EXPECT_EQ(at.line, 30);
   EXPECT_EQ(at.path, "belts[0].pretensioner.length");
-  const sim::SettleResult st = sim::settle(sc.model, scenario::run_options(sc), scenario::settle_options(sc));
+  const sim::SettleResult st = sim::settle(sc.model, sc.run, sc.settle);
   ASSERT_EQ(st.fit_problems.size(), 1u) << "settle fitted a belt shorter than its pretensioner";
   EXPECT_EQ(st.fit_problems[0].key, "belts[0].pretensioner.length");
   EXPECT_EQ(st.fit_problems[0].element, 0);

@@ -16,7 +16,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "occusim/sim/channels.hpp"
-#include "occusim/scenario/run_options.hpp"
 #include "occusim/scenario/scenario.hpp"
 #include "occusim/sim/run.hpp"
 
@@ -78,7 +77,7 @@ TEST(Soak, PerturbedScenariosCompleteFiniteOrFailAsDocumented) {
     std::vector<double> row(sim::channel_list(sc.model, sc.channels).size());
     bool finite = true;
     long rows = 0;
-    const sim::Result r = sim::run(sc.model, scenario::run_options(sc), [&](const model::State& s, const model::Data& d) {
+    const sim::Result r = sim::run(sc.model, sc.run, [&](const model::State& s, const model::Data& d) {
       sim::sample(sc.model, sc.channels, s, d, row);
       for (double v : row) finite = finite && std::isfinite(v);
       ++rows;
@@ -93,7 +92,7 @@ TEST(Soak, PerturbedScenariosCompleteFiniteOrFailAsDocumented) {
     EXPECT_NE(r.outcome, sim::Outcome::Interrupted);
     EXPECT_NE(r.message.find("t = "), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("hint:"), std::string::npos) << r.message;
-    EXPECT_LT(r.t_end, sc.duration);
+    EXPECT_LT(r.t_end, sc.run.duration);
   }
   std::cout << "soak: " << completed << " completed, " << failed << " stopped with a numerical failure\n";
   EXPECT_GT(completed, kRuns / 2);  // the ranges are physical: most runs must complete

@@ -7,7 +7,7 @@
 
 namespace occusim::dynamics {
 
-// Vehicle pose, velocity and prescribed acceleration at s.t (DESIGN.md decision 4). Stage: kin.
+// Vehicle pose, velocity and prescribed acceleration at s.t (docs/architecture.md decision 4). Stage: kin.
 void vehicle_kinematics(const model::Model& m, const model::State& s, model::Data& d);
 
 // Every segment's pose, velocity and joint subspace (H, T and their derivatives). Stage: kin.

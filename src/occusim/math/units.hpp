@@ -1,4 +1,4 @@
-// Constants and unit factors used across occusim (SI inside, DESIGN.md): one definition each, so
+// Constants and unit factors used across occusim (SI inside, docs/architecture.md): one definition each, so
 // that no file keeps its own copy under its own name.
 #pragma once
 #include <numbers>

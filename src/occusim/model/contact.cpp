@@ -51,7 +51,7 @@ const std::string& segment_name(const Model& m, int k, const std::string& elemen
 int add_state(Model& m, const ForceLaw& law) { return law.hysteresis() ? m.nw++ : -1; }
 
 // The intrusion tables' kinks join the pulse breakpoints, so the integrators step to them
-// (DESIGN.md decision 7). Sorted and unique, so registering twice changes nothing.
+// (docs/architecture.md decision 7). Sorted and unique, so registering twice changes nothing.
 void merge_breakpoints(Model& m) {
   for (const ContactPlane& p : m.contacts.planes)
     m.breakpoints.insert(m.breakpoints.end(), p.intrusion.x.begin(), p.intrusion.x.end());

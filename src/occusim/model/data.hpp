@@ -1,4 +1,4 @@
-// Data: every cache and scratch buffer of the algorithms, sized once per Model (DESIGN.md decision 1).
+// Data: every cache and scratch buffer of the algorithms, sized once per Model (docs/architecture.md decision 1).
 // A dynamics evaluation allocates nothing (once the Kane buffers are sized, below); each algorithm
 // checks fits() first.
 // All vectors are in inertial (R) components unless the name says otherwise.

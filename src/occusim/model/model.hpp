@@ -18,7 +18,7 @@
 
 namespace occusim::model {
 
-// Joint types (DESIGN.md decision 3). Coordinates q and speeds u per joint:
+// Joint types (docs/architecture.md decision 3). Coordinates q and speeds u per joint:
 //   free      q: O_k position in vehicle axes (3), quaternion w,x,y,z of R_VK (4);
 //             u: d/dt of that position in the vehicle frame, vehicle axes (3), w_VK in segment axes (3)
 //   ball      q: quaternion of R_PK (4);         u: relative angular velocity in segment axes (3)
@@ -63,7 +63,7 @@ struct Segment {
   VecX q0, u0;
 };
 
-// Prescribed vehicle motion (DESIGN.md decision 4): accelerations in vehicle axes, or the linear
+// Prescribed vehicle motion (docs/architecture.md decision 4): accelerations in vehicle axes, or the linear
 // ones in inertial axes (a base driven by measured motion in a laboratory frame, e.g. NBDL's T1;
 // docs/prescribed-motion.md). Displacement and velocity histories are turned into these
 // acceleration tables by the loader (model/motion_history.hpp).

@@ -1,4 +1,4 @@
-// State: everything that changes in time and is integrated (DESIGN.md decision 1).
+// State: everything that changes in time and is integrated (docs/architecture.md decision 1).
 #pragma once
 #include "occusim/math/types.hpp"
 #include "occusim/model/model.hpp"
@@ -30,7 +30,7 @@ int flat_size(const Model& model);
 void pack(const State& s, VecX& y);
 void unpack(const VecX& y, double t, State& s);
 
-// Renormalizes every quaternion (vehicle, free and ball joints) in place (DESIGN.md decision 7).
+// Renormalizes every quaternion (vehicle, free and ball joints) in place (docs/architecture.md decision 7).
 void normalize_quaternions(const Model& model, State& s);
 
 }  // namespace occusim::model

@@ -82,15 +82,15 @@ json parameters_json(const scenario::Scenario& sc) {
     if (!m.vehicle.linear[k].empty()) pulse[std::string("a") + axes[k] + " [m/s^2]"] = table_json(m.vehicle.linear[k]);
     if (!m.vehicle.angular[k].empty()) pulse[std::string("r") + axes[k] + " [rad/s^2]"] = table_json(m.vehicle.angular[k]);
   }
-  const bool rk4 = sc.integrator.method == scenario::IntegratorOptions::Method::Rk4;
+  const bool rk4 = sc.run.method == sim::Options::Method::Rk4;
   return {{"title", m.title},
           {"scenario_file", sc.file},
-          {"duration_s", sc.duration},
-          {"output_rate_hz", sc.output.rate},
+          {"duration_s", sc.run.duration},
+          {"output_rate_hz", sc.run.output_rate},
           {"integrator", rk4 ? "rk4" : "dopri5"},
           {"formulation",
-           sc.integrator.formulation == scenario::IntegratorOptions::Formulation::Kane ? "kane" : "aba"},
-          {"step_s", rk4 ? sc.integrator.step : sc.integrator.max_step},
+           sc.run.formulation == dynamics::Formulation::Kane ? "kane" : "aba"},
+          {"step_s", rk4 ? sc.run.rk4_step : sc.run.max_step},
           {"settle_s", sc.settle.duration},
           {"gravity_m_s2", vec_json(m.gravity_I)},
           {"initial_velocity_m_s", vec_json(m.vehicle.v0)},

@@ -37,11 +37,11 @@ void read_gravity(Reader& r, const Field& root, Vec3& g) {
   }
 }
 
-void read_output(Reader& r, const Field& root, OutputOptions& out) {
+void read_output(Reader& r, const Field& root, sim::Options& run) {
   const auto f = r.optional(root, "output");
   if (!f || !r.expect_map(*f)) return;
   r.check_keys(*f, {"rate", "lab_channels"});
-  r.get(*f, "rate", out.rate, Limit::Positive);
+  r.get(*f, "rate", run.output_rate, Limit::Positive);
 }
 
 // `output.lab_channels: [head, ...]`: segments that also get the laboratory-convention channels
@@ -55,16 +55,16 @@ void read_lab_channels(Reader& r, const Field& root, const model::Model& m, sim:
 }
 
 // RK4 samples the output on its own step grid, so the step must divide the output interval.
-void check_rk4_step(Reader& r, const Field& root, const IntegratorOptions& opt, double rate) {
+void check_rk4_step(Reader& r, const Field& root, const sim::Options& opt, double rate) {
   const double interval = 1.0 / rate;
-  const double ratio = interval / opt.step;
+  const double ratio = interval / opt.rk4_step;
   const double n = std::round(ratio);
-  if (n >= 1.0 && std::abs(n * opt.step - interval) <= 1e-9 * interval) return;
+  if (n >= 1.0 && std::abs(n * opt.rk4_step - interval) <= 1e-9 * interval) return;
   const auto integrator = r.optional(root, "integrator");
   const auto step = integrator ? r.optional(*integrator, "step") : std::nullopt;
   const Field at = step ? *step : integrator ? *integrator : root;
   r.error(at.mark, "integrator.step",
-          "rk4 step " + fmt(opt.step) + " s does not divide the output interval 1/output.rate = " +
+          "rk4 step " + fmt(opt.rk4_step) + " s does not divide the output interval 1/output.rate = " +
               fmt(interval) + " s (ratio " + fmt(ratio) + "); use e.g. " +
               fmt(interval / std::max(1.0, std::ceil(ratio))) + " s");
 }
@@ -89,26 +89,26 @@ void check_output_count(Reader& r, const Field& root, double duration, double ra
                                             fmt(count) + " output samples, more than a count can hold (2^53)");
 }
 
-void read_integrator(Reader& r, const Field& root, IntegratorOptions& opt, double rate) {
+void read_integrator(Reader& r, const Field& root, sim::Options& opt, double rate) {
   const auto f = r.optional(root, "integrator");
   if (f && r.expect_map(*f)) {
     r.check_keys(*f, {"method", "formulation", "rtol", "atol", "max_step", "step"});
     if (const auto fo = r.optional(*f, "formulation"))
       if (const auto name = r.choice(*fo, {"aba", "kane"}, "formulation"))
-        opt.formulation = *name == "kane" ? IntegratorOptions::Formulation::Kane
-                                          : IntegratorOptions::Formulation::ArticulatedBody;
+        opt.formulation = *name == "kane" ? dynamics::Formulation::Kane
+                                          : dynamics::Formulation::ArticulatedBody;
     if (const auto m = r.optional(*f, "method"))
       if (const auto name = r.choice(*m, {"dopri5", "rk4"}, "integration method"))
-        opt.method = *name == "rk4" ? IntegratorOptions::Method::Rk4 : IntegratorOptions::Method::Dopri5;
+        opt.method = *name == "rk4" ? sim::Options::Method::Rk4 : sim::Options::Method::Dopri5;
     r.get(*f, "rtol", opt.rtol, Limit::Positive);
     r.get(*f, "atol", opt.atol, Limit::Positive);
     if (r.get(*f, "max_step", opt.max_step, Limit::Positive)) check_max_step(r, *r.optional(*f, "max_step"), opt.max_step);
-    r.get(*f, "step", opt.step, Limit::Positive);
+    r.get(*f, "step", opt.rk4_step, Limit::Positive);
   }
-  if (opt.method == IntegratorOptions::Method::Rk4) check_rk4_step(r, root, opt, rate);
+  if (opt.method == sim::Options::Method::Rk4) check_rk4_step(r, root, opt, rate);
 }
 
-void read_settle(Reader& r, const Field& root, SettleSpec& s) {
+void read_settle(Reader& r, const Field& root, sim::SettleOptions& s) {
   const auto f = r.optional(root, "settle");
   if (!f || !r.expect_map(*f)) return;
   r.check_keys(*f, {"duration", "damping", "fit_belts"});
@@ -299,11 +299,11 @@ Scenario read_scenario(Reader& r, const Field& root, const std::string& base_dir
   r.check_keys(root, keys);
   r.get(root, "title", sc.model.title);
   if (const auto d = r.required(root, "duration"))
-    if (const auto v = r.number(*d, Limit::Positive)) sc.duration = *v;
+    if (const auto v = r.number(*d, Limit::Positive)) sc.run.duration = *v;
   read_gravity(r, root, sc.model.gravity_I);
-  read_output(r, root, sc.output);
-  if (sc.duration > 0.0) check_output_count(r, root, sc.duration, sc.output.rate);
-  read_integrator(r, root, sc.integrator, sc.output.rate);
+  read_output(r, root, sc.run);
+  if (sc.run.duration > 0.0) check_output_count(r, root, sc.run.duration, sc.run.output_rate);
+  read_integrator(r, root, sc.run, sc.run.output_rate);
   read_settle(r, root, sc.settle);
   read_vehicle(r, root, base_dir, sc.model.vehicle);
   record_key_sites(r, root, sc.key_sites);

@@ -1,4 +1,4 @@
-// `vehicle.pulse:` -> model::VehiclePulse (DESIGN.md decision 4): up to six channels (x, y, z, rx,
+// `vehicle.pulse:` -> model::VehiclePulse (docs/architecture.md decision 4): up to six channels (x, y, z, rx,
 // ry, rz), each a piecewise-linear table given inline (`points`) or as two columns of a CSV file.
 // The channel's unit says what it is: an acceleration (used as given), a velocity or a
 // displacement / angle (turned into an acceleration table and a consistent initial velocity by

@@ -1,7 +1,7 @@
-// Scenario: a YAML file -> an immutable model::Model plus run options (DESIGN.md "What flows").
+// Scenario: a YAML file -> an immutable model::Model plus run options (docs/architecture.md "What flows").
 //
 // Parsing happens only here. Every mistake found in a file is reported, not just the first, as a
-// Diagnostic naming the file, the line and column, and the YAML key path (DESIGN.md decision 8):
+// Diagnostic naming the file, the line and column, and the YAML key path (docs/architecture.md decision 8):
 //   scenario.yaml:42:5: segments[3].parent: unknown segment "torso2"; expected "vehicle" or one of: ...
 // The schema is documented in docs and in tests/data/scenarios/*.yaml; units are SI throughout.
 #pragma once
@@ -13,29 +13,10 @@
 
 #include "occusim/model/model.hpp"
 #include "occusim/sim/channels.hpp"
+#include "occusim/sim/run.hpp"
+#include "occusim/sim/settle.hpp"
 
 namespace occusim::scenario {
-
-struct IntegratorOptions {
-  enum class Method { Dopri5, Rk4 } method = Method::Dopri5;
-  // Equations of motion: "aba" (articulated-body fast path) or "kane" (the seed's, the reference).
-  enum class Formulation { ArticulatedBody, Kane } formulation = Formulation::ArticulatedBody;
-  double rtol = 1e-6;      // dopri5 relative tolerance
-  double atol = 1e-8;      // dopri5 absolute tolerance
-  double max_step = 1e-3;  // [s] upper bound of the adaptive step
-  double step = 1e-5;      // [s] rk4 fixed step (divides 1/output.rate)
-};
-
-// `settle:` -- a damped settling run under gravity before the pulse (sim/settle.hpp).
-struct SettleSpec {
-  double duration = 0.0;  // [s]; 0 = start from the given posture as is
-  double damping = 10.0;  // numerical damping rate [1/s]
-  bool fit_belts = true;  // belts fitted to the settled posture (sim/settle.hpp)
-};
-
-struct OutputOptions {
-  double rate = 10000.0;  // output sampling rate [Hz]: 10 kHz, enough for CFC 1000 (injury/cfc_filter.hpp)
-};
 
 // `injury:` -- which segments and joints the injury criteria read (docs/injury.md). An empty name
 // means the default: the built-in occupant's name if the model has it, else that criterion is left out.
@@ -76,15 +57,22 @@ struct Diagnostic {
   std::string str() const;
 };
 
+inline sim::Options scenario_run_defaults() {
+  sim::Options o;
+  o.duration = 0.0;
+  o.output_rate = 10000.0;
+  return o;
+}
+
 struct Scenario {
   std::string file;  // the scenario file name, as given (for messages and reports)
   model::Model model;  // built: model::build() has run and succeeded
-  IntegratorOptions integrator;
-  OutputOptions output;
+  // The run (`duration`, `integrator:`, `output.rate`): sim::Options's defaults but for the output
+  // rate, 10 kHz, enough for CFC 1000 (injury/cfc_filter.hpp); `duration` is required.
+  sim::Options run = scenario_run_defaults();
   sim::ChannelSpec channels;  // what the run's channels include beyond every model's (`output.lab_channels`)
-  SettleSpec settle;
+  sim::SettleOptions settle;  // `settle:` -- a damped settling run before the pulse (sim/settle.hpp)
   InjurySpec injury;
-  double duration = 0.0;  // simulated time [s]
   std::vector<PlotSpec> plots;  // the file's `plots:`, else default_plots(model, channels) (load_plots.cpp)
   // Where every key and list item of the file is, by YAML key path ("belts[0].pretensioner.length"),
   // for the checks made after loading: the work estimate (work_estimate.hpp) and the belts fitted

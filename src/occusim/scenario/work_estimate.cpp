@@ -14,12 +14,12 @@ namespace {
 constexpr double kTypicalDuration = 0.2, kTypicalSettle = 1.0, kTypicalRate = 1e4;
 constexpr double kTypicalRk4Step = 1e-5, kTypicalMaxStep = 1e-3;
 
-bool is_rk4(const Scenario& sc) { return sc.integrator.method == IntegratorOptions::Method::Rk4; }
-double step_of(const Scenario& sc) { return is_rk4(sc) ? sc.integrator.step : sc.integrator.max_step; }
+bool is_rk4(const Scenario& sc) { return sc.run.method == sim::Options::Method::Rk4; }
+double step_of(const Scenario& sc) { return is_rk4(sc) ? sc.run.rk4_step : sc.run.max_step; }
 
 double breakpoints_inside(const Scenario& sc) {
   double n = 0.0;
-  for (double b : sc.model.breakpoints) n += b > 0.0 && b < sc.duration ? 1.0 : 0.0;
+  for (double b : sc.model.breakpoints) n += b > 0.0 && b < sc.run.duration ? 1.0 : 0.0;
   return n;
 }
 
@@ -51,10 +51,10 @@ const Factor& at_fault(const std::vector<Factor>& fs) {
 Diagnostic steps_error(const Scenario& sc, const WorkEstimate& w) {
   const std::string step_key = is_rk4(sc) ? "integrator.step" : "integrator.max_step";
   const double typical = is_rk4(sc) ? kTypicalRk4Step : kTypicalMaxStep;
-  std::vector<Factor> fs = {{"duration", sc.duration / kTypicalDuration}, {step_key, typical / step_of(sc)}};
+  std::vector<Factor> fs = {{"duration", sc.run.duration / kTypicalDuration}, {step_key, typical / step_of(sc)}};
   if (w.settle_steps > 0.0) fs.push_back({"settle.duration", sc.settle.duration / kTypicalSettle});
   Diagnostic d = site(sc, at_fault(fs).path);
-  d.message = num(sc.duration) + " s of simulation and " + num(sc.settle.duration) + " s of settling at " +
+  d.message = num(sc.run.duration) + " s of simulation and " + num(sc.settle.duration) + " s of settling at " +
               step_key + " " + num(step_of(sc)) + " s are " + (is_rk4(sc) ? "" : "at least ") +
               num(w.steps + w.settle_steps) + " integration steps, more than the limit of " + num(kMaxSteps) +
               ": shorten the duration or enlarge the step (or run with --force)";
@@ -62,9 +62,9 @@ Diagnostic steps_error(const Scenario& sc, const WorkEstimate& w) {
 }
 
 Diagnostic output_error(const Scenario& sc, const WorkEstimate& w) {
-  Diagnostic d = site(sc, at_fault({{"duration", sc.duration / kTypicalDuration},
-                                    {"output.rate", sc.output.rate / kTypicalRate}}).path);
-  d.message = num(sc.duration) + " s at output.rate " + num(sc.output.rate) + " Hz give " + num(w.rows) +
+  Diagnostic d = site(sc, at_fault({{"duration", sc.run.duration / kTypicalDuration},
+                                    {"output.rate", sc.run.output_rate / kTypicalRate}}).path);
+  d.message = num(sc.run.duration) + " s at output.rate " + num(sc.run.output_rate) + " Hz give " + num(w.rows) +
               " rows x " + num(w.columns) + " columns = " + num(w.values) + " output values (about " +
               num(w.output_bytes / 1e9) + " GB of CSV), more than the limit of " + num(kMaxOutputValues) +
               ": shorten the duration or lower output.rate (or run with --force)";
@@ -85,14 +85,14 @@ Diagnostic dense_error(const Scenario& sc, const WorkEstimate& w) {
 WorkEstimate estimate_work(const Scenario& sc, std::size_t columns) {
   WorkEstimate w;
   const double h = step_of(sc);
-  w.steps = std::ceil(sc.duration / h - 1e-9) + breakpoints_inside(sc);
+  w.steps = std::ceil(sc.run.duration / h - 1e-9) + breakpoints_inside(sc);
   w.settle_steps = settle_phases(sc) * std::ceil(sc.settle.duration / h - 1e-9);
-  w.rows = sim::output_sample_count(sc.duration, sc.output.rate);
+  w.rows = sim::output_sample_count(sc.run.duration, sc.run.output_rate);
   w.columns = static_cast<double>(columns);
   w.values = w.rows * w.columns;
   w.output_bytes = w.values * kCsvBytesPerValue;
   const double nv = sc.model.nv;
-  if (sc.integrator.formulation == IntegratorOptions::Formulation::Kane) w.dense_bytes = 2.0 * nv * nv * 8.0;  // a_pq and its factor
+  if (sc.run.formulation == dynamics::Formulation::Kane) w.dense_bytes = 2.0 * nv * nv * 8.0;  // a_pq and its factor
   for (const auto* tables : {&sc.model.vehicle.linear, &sc.model.vehicle.angular})
     for (const auto& t : *tables) w.pulse_points += static_cast<double>(t.x.size());
   return w;

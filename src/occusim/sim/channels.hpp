@@ -1,6 +1,6 @@
 // Output channels: the time histories a run produces (seed: "position, velocity, and acceleration
 // profiles of the mass centers and joints relative to both the vehicle frame and inertia space").
-// Axes and signs per SAE J211 / DESIGN.md decision 5: x forward, y right, z down; every channel
+// Axes and signs per SAE J211 / docs/architecture.md decision 5: x forward, y right, z down; every channel
 // names its frame ("veh": relative to the vehicle, vehicle axes; "inertial": in R) and its unit.
 #pragma once
 #include <string>

@@ -1,4 +1,4 @@
-// Warnings during a run and the message of a failed run (DESIGN.md decision 8,
+// Warnings during a run and the message of a failed run (docs/architecture.md decision 8,
 // docs/reliability.md "Numerical failure").
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 // The run loop: integrates the model from its initial state and samples the output grid.
-// DESIGN.md decision 7: fixed-step RK4 (the seed's integrator) or adaptive Dormand-Prince 5(4)
+// docs/architecture.md decision 7: fixed-step RK4 (the seed's integrator) or adaptive Dormand-Prince 5(4)
 // with dense output; either steps exactly to the pulse breakpoints instead of through them.
 #pragma once
 #include <atomic>
