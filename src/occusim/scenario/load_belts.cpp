@@ -19,30 +19,35 @@
 
 namespace occusim::scenario::detail {
 
-namespace {
-
-// {vehicle: [x, y, z]} or {segment: NAME, point: [x, y, z]}, each with an optional `name`.
-bool read_point(Reader& r, const Field& f, const model::Model& m, model::BeltPoint& out) {
-  if (!r.expect_map(f)) return false;
-  const std::size_t errors = r.error_count();
-  r.check_keys(f, {"vehicle", "segment", "point", "name"});
+void read_attachment_point(Reader& r, const Field& f, const model::Model& m, int& segment, Vec3& p) {
   const auto vehicle = r.optional(f, "vehicle");
-  const auto segment = r.optional(f, "segment");
+  const auto body = r.optional(f, "segment");
   const auto point = r.optional(f, "point");
-  if (vehicle && segment) {
-    r.error(segment->key_mark, segment->path,
+  if (vehicle && body) {
+    r.error(body->key_mark, body->path,
             "a point is either on the vehicle (`vehicle: [x, y, z]`) or on a body (`segment` + `point`), not both");
   } else if (vehicle) {
-    if (const auto p = r.vec3(*vehicle)) out.p = *p;
+    segment = -1;
+    if (const auto v = r.vec3(*vehicle)) p = *v;
     if (point) r.error(point->key_mark, point->path, "`point` belongs to body points; a vehicle point is given by `vehicle: [x, y, z]`");
-  } else if (segment) {
-    if (const auto k = read_segment_ref(r, *segment, m)) out.segment = *k;
-    if (const auto p = r.required(f, "point"))
-      if (const auto v = r.vec3(*p)) out.p = *v;
+  } else if (body) {
+    if (const auto k = read_segment_ref(r, *body, m)) segment = *k;
+    if (const auto pt = r.required(f, "point"))
+      if (const auto v = r.vec3(*pt)) p = *v;
   } else {
     r.error(f, "missing `vehicle: [x, y, z]` (a point fixed in the vehicle, vehicle axes, m) or "
                "`segment: NAME` with `point: [x, y, z]` (segment axes from its mass centre, m)");
   }
+}
+
+namespace {
+
+// A belt point: an attachment point (read_attachment_point) with an optional `name`.
+bool read_point(Reader& r, const Field& f, const model::Model& m, model::BeltPoint& out) {
+  if (!r.expect_map(f)) return false;
+  const std::size_t errors = r.error_count();
+  r.check_keys(f, {"vehicle", "segment", "point", "name"});
+  read_attachment_point(r, f, m, out.segment, out.p);
   if (const auto n = r.optional(f, "name"))
     if (const auto s = read_channel_name(r, *n)) out.name = *s;
   return r.error_count() == errors;

@@ -91,6 +91,10 @@ bool read_friction(Reader& r, const Field& f, model::Friction& out);
 std::optional<std::string> read_channel_name(Reader& r, const Field& f);
 // The message for a name that breaks scenario/names.hpp's rule.
 std::string channel_name_error(const std::string& s);
+// A point fixed in the vehicle, {vehicle: [x, y, z]} (vehicle axes, from the vehicle origin), or
+// on a segment, {segment: NAME, point: [x, y, z]} (segment axes, from its mass centre G_k), in the
+// map f (whose keys the caller checks): segment -1 or the segment's index, and p (load_belts.cpp).
+void read_attachment_point(Reader& r, const Field& f, const model::Model& m, int& segment, Vec3& p);
 // A segment name -> index, with a "did you mean" error when unknown.
 std::optional<int> read_segment_ref(Reader& r, const Field& f, const model::Model& m);
 
