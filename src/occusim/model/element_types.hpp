@@ -23,6 +23,7 @@
 #include "occusim/model/contact.hpp"
 #include "occusim/model/joint_restraint.hpp"
 #include "occusim/model/seat.hpp"
+#include "occusim/model/spring.hpp"
 
 #define OCCUSIM_FORCE_ELEMENTS(X)                                                                  \
   X(joint_restraints, std::vector<JointRestraint>, "joint_restraints", "",                         \
@@ -30,7 +31,8 @@
   X(seat, Seat, "seat", "", "seat spring stiffness or damping too high for the step")              \
   X(belts, std::vector<Belt>, "belts", "", "belt stiffness or damping too high for the step")      \
   X(contacts, Contacts, "planes", "contacts",                                                      \
-    "contact stiffness too high for the step (check the law's units: N/m)")
+    "contact stiffness too high for the step (check the law's units: N/m)")                        \
+  X(springs, std::vector<Spring>, "springs", "", "spring stiffness or damping too high for the step")
 
 namespace occusim::model {
 

@@ -1,0 +1,71 @@
+// Spring-dampers between two points (model/spring.hpp, docs/springs.md, Eq. S1).
+#include "occusim/forces/spring.hpp"
+
+#include <algorithm>
+
+#include "occusim/forces/contact.hpp"
+
+namespace occusim::forces {
+
+namespace {
+
+// Below this the spring has no direction and carries no force [m].
+constexpr double kMinSpringLength = 1e-12;
+
+struct EndMotion {
+  Vec3 p, v;  // position and velocity in R
+};
+
+// p = p_IG + R_IK p_K, v = v_IG + w_IK x (p - p_IG); a vehicle point: the same with the vehicle.
+EndMotion end_motion(const model::SpringEnd& e, const model::Data& d) {
+  if (e.on_body()) {
+    const auto& sd = d.seg[static_cast<std::size_t>(e.segment)];
+    const Vec3 p = sd.p_IG + sd.R_IK * e.p;
+    return {p, body_point_velocity(sd, p)};
+  }
+  const auto& veh = d.vehicle;
+  const Vec3 p = veh.p_IV + veh.R_IV * e.p;
+  return {p, veh.v_IV + veh.w_IV.cross(p - veh.p_IV)};
+}
+
+// The axial force T of (S1) [N], tension positive, at length L and rate L_dot.
+double axial_force(const model::Spring& s, double L, double L_dot) {
+  const double T = s.stiffness * (L - s.length) + s.damping * L_dot;
+  if (!s.tension_only) return T;
+  return L > s.length ? std::max(0.0, T) : 0.0;
+}
+
+void apply_spring(const model::Spring& s, model::Data& d) {
+  const EndMotion a = end_motion(s.end[0], d), b = end_motion(s.end[1], d);
+  const Vec3 r = b.p - a.p;
+  const double L = r.norm();
+  const Vec3 u = L > kMinSpringLength ? Vec3(r / L) : Vec3::Zero();
+  const double T = axial_force(s, L, u.dot(b.v - a.v));
+  const Vec3 f_a = T * u;  // on end a, towards b when in tension; end b gets -f_a
+  if (s.end[0].on_body()) add_load(d.seg[static_cast<std::size_t>(s.end[0].segment)], a.p, f_a);
+  if (s.end[1].on_body()) add_load(d.seg[static_cast<std::size_t>(s.end[1].segment)], b.p, -f_a);
+  d.element_out[s.channel_offset] = L;
+  d.element_out[s.channel_offset + 1] = T;
+  d.element_out.segment<3>(s.channel_offset + 2) = d.vehicle.R_IV.transpose() * f_a;
+}
+
+}  // namespace
+
+void apply_springs(const model::Model& m, const model::State&, model::Data& d) {
+  for (const model::Spring& s : m.springs) apply_spring(s, d);
+}
+
+double spring_energy(const model::Model& m, const model::Data& d) {
+  double V = 0.0;
+  for (const model::Spring& s : m.springs) {
+    const double stretch = (end_motion(s.end[1], d).p - end_motion(s.end[0], d).p).norm() - s.length;
+    if (!s.tension_only || stretch > 0.0) V += 0.5 * s.stiffness * stretch * stretch;
+  }
+  return V;
+}
+
+// Passive, with a free length given in the file: nothing to inject, nothing to fit.
+ActiveEnergy active_energy_springs(const model::Model&) { return {}; }
+void fit_springs(model::Model&, const model::Data&, std::vector<FitProblem>&) {}
+
+}  // namespace occusim::forces
