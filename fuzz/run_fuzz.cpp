@@ -1,6 +1,6 @@
 // libFuzzer target over what `occusim run` does after loading (docs/reliability.md "Fuzzing"): a
 // scenario that loads is cut to its first 20 ms (and 20 ms of settling) and, if its estimated work
-// is then small (scenario::estimate_work), settled and run in memory, every output sample computed (output::sample) and recorded for the injury
+// is then small (scenario::estimate_work), settled and run in memory, every output sample computed (sim::sample) and recorded for the injury
 // criteria, as `occusim run` does, only without files. Any outcome is fine (complete, numerical
 // failure, a belt that does not fit the settled occupant); a crash, a sanitizer report or a hang is a finding. Mutated force
 // laws, tables, NaN angles and absurd geometry reach the force elements this way, not only the
@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "occusim/forces/belt.hpp"
 #include "occusim/sim/channels.hpp"
 #include "occusim/output/injury_channels.hpp"
 #include "occusim/scenario/scenario.hpp"
@@ -38,8 +37,8 @@ void run_in_memory(occusim::scenario::Scenario sc) {
   const auto w = os::scenario::estimate_work(sc, channels.size());
   if (!os::scenario::work_limit_errors(sc, w).empty()) return;  // `occusim run` refuses these too
   if (w.steps + w.settle_steps > kFuzzMaxSteps || w.values > kFuzzMaxValues) return;
-  os::sim::Options opt = os::sc.run;
-  os::sim::SettleResult settled = os::sim::settle(sc.model, opt, os::sc.settle);
+  os::sim::Options opt = sc.run;
+  os::sim::SettleResult settled = os::sim::settle(sc.model, opt, sc.settle);
   if (!settled.run.completed() || !settled.fit_problems.empty()) return;  // `occusim run` stops there too
   std::vector<double> row(channels.size());
   os::output::InjuryRecorder injury(channels, os::output::injury_channel_map(sc.model, sc.injury));

@@ -11,7 +11,6 @@
 
 #include "cli.hpp"
 #include "stop_signal.hpp"
-#include "occusim/forces/belt.hpp"
 #include "occusim/io/files.hpp"
 #include "occusim/io/text.hpp"
 #include "occusim/sim/channels.hpp"

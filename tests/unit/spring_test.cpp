@@ -133,7 +133,7 @@ void expect_oscillator(double c) {
     const double t = st.t;
     const double x = L0 + A * std::exp(-zeta * w * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
     worst = std::max(worst, std::abs(d.seg[0].p_IG.x() - x));
-    EXPECT_NEAR(d.element_out[m.springs[0].channel_offset], d.seg[0].p_IG.x(), 1e-12);  // length channel
+    EXPECT_NEAR(d.element_out[m.springs[0].channels.length], d.seg[0].p_IG.x(), 1e-12);  // length channel
   });
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_LT(worst, 1e-7 * A) << "damping " << c;
@@ -141,6 +141,25 @@ void expect_oscillator(double c) {
 
 TEST(Spring, UndampedOscillatorMatchesTheAnalyticSolution) { expect_oscillator(0.0); }
 TEST(Spring, DampedOscillatorMatchesTheAnalyticSolution) { expect_oscillator(6.0); }  // zeta = 0.1
+
+// A spring stretched at t = 0 holds energy the run's runaway guard must allow for (it may all
+// become kinetic energy): 2 m of stretch at 30 kN/m is 60 kJ on a 2 kg body, far beyond the guard's
+// 3 m/s allowance (9 J); the run is physical and must complete.
+TEST(Spring, StretchedAtTheStartIsNotARunaway) {
+  model::Model m;
+  m.gravity_I = Vec3::Zero();
+  m.segments = {free_body("mass", 2.0, Vec3(2.0, 0.0, 0.0))};
+  m = model::build(m);
+  model::Spring s;
+  s.name = "tether";
+  s.end[0] = on_body(0, Vec3::Zero());
+  s.end[1] = on_vehicle(Vec3::Zero());
+  s.stiffness = 3e4;
+  m.springs.push_back(s);
+  model::finalize_elements(m);
+  const sim::Result r = sim::run(m, test::tight_options(0.05, 1000.0, 1e-9), {});
+  EXPECT_TRUE(r.completed()) << r.message;
+}
 
 // A strap: no force while slack, never a push, even when closing fast.
 TEST(Spring, TensionOnlyNeverPushes) {
@@ -156,7 +175,7 @@ TEST(Spring, TensionOnlyNeverPushes) {
   test::kinematics_at(taut, closing, d);
   dynamics::clear_loads(d);
   forces::apply_springs(taut, closing, d);
-  EXPECT_GE(d.element_out[taut.springs[0].channel_offset + 1], 0.0);  // clamped at 0, not negative
+  EXPECT_GE(d.element_out[taut.springs[0].channels.force], 0.0);  // clamped at 0, not negative
 }
 
 // Undamped and tumbling: kinetic plus spring energy is constant (the integrator's error only).

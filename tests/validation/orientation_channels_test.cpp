@@ -1,4 +1,4 @@
-// The orientation and laboratory channels (output/channels.cpp): `SEGMENT.angle.veh.*` (Bryant
+// The orientation and laboratory channels (sim/channels.cpp): `SEGMENT.angle.veh.*` (Bryant
 // angles of R_VK), `SEGMENT.angle.inertial.*` (of R_IK) and, for output.lab_channels, the NBDL
 // laboratory convention (x forward, z up, flexion positive), on a vehicle pitching at a known rate.
 #include <gtest/gtest.h>

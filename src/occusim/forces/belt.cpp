@@ -199,7 +199,7 @@ void fit_belts(model::Model& m, const model::Data& d, std::vector<FitProblem>& p
 }
 
 // Allowance for a pretensioner's work: kPretensionerForce [N] along its retraction length [m].
-ActiveEnergy active_energy_belts(const model::Model& m) {
+ActiveEnergy active_energy_belts(const model::Model& m, const model::Data&) {
   constexpr double kPretensionerForce = 1e4;  // [N] the largest force assumed of a pretensioner
   ActiveEnergy e;
   for (const model::Belt& b : m.belts) e.energy += kPretensionerForce * b.pretensioner.length;

@@ -15,7 +15,7 @@ void apply_contacts(const model::Model& m, const model::State& s, model::Data& d
 void fit_contacts(model::Model&, const model::Data&, std::vector<FitProblem>&) {}  // no derived constants
 
 // A plane's prescribed intrusion moves it into the occupant at the largest slope of its table.
-ActiveEnergy active_energy_contacts(const model::Model& m) {
+ActiveEnergy active_energy_contacts(const model::Model& m, const model::Data&) {
   ActiveEnergy e;
   for (const model::ContactPlane& p : m.contacts.planes)
     for (std::size_t i = 1; i < p.intrusion.x.size(); ++i)

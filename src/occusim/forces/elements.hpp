@@ -14,14 +14,16 @@ namespace occusim::forces {
 void apply_elements(const model::Model& m, const model::State& s, model::Data& d);
 
 // What the elements may give the occupant's motion beyond the energy they took from it (the bound
-// of sim/energy_guard.cpp): energy they inject or hold at t = 0 (a pretensioner's retraction), and
-// the speed at which a prescribed intrusion moves a surface into the occupant.
+// of sim/energy_guard.cpp): energy they inject or hold at the start of the run (a pretensioner's
+// retraction, a spring stretched at t = 0), and the speed at which a prescribed intrusion moves a
+// surface into the occupant.
 struct ActiveEnergy {
   double energy = 0.0;           // [J]
   double intrusion_speed = 0.0;  // largest [m/s]
 };
-// Over every element type: energies summed, the largest intrusion speed.
-ActiveEnergy active_energy(const model::Model& m);
+// Over every element type, at the start pose in d (kinematics evaluated): energies summed, the
+// largest intrusion speed.
+ActiveEnergy active_energy(const model::Model& m, const model::Data& d);
 
 // A derived constant that cannot be fitted on a pose (setup/fit_elements.hpp): the YAML key path
 // of the input at fault, e.g. "belts[0].pretensioner.length", and what is wrong with it.
@@ -39,7 +41,7 @@ struct FitProblem {
 //                         appends what cannot be fitted (setup::fit_elements calls it).
 #define OCCUSIM_DECLARE_FORCES(name, Storage, section, second, hint)                   \
   void apply_##name(const model::Model& m, const model::State& s, model::Data& d); \
-  ActiveEnergy active_energy_##name(const model::Model& m);                        \
+  ActiveEnergy active_energy_##name(const model::Model& m, const model::Data& d);  \
   void fit_##name(model::Model& m, const model::Data& d, std::vector<FitProblem>& problems);
 OCCUSIM_FORCE_ELEMENTS(OCCUSIM_DECLARE_FORCES)
 #undef OCCUSIM_DECLARE_FORCES

@@ -277,7 +277,7 @@ void apply_joint_restraints(const model::Model& m, const model::State& s, model:
 }
 
 // Passive: a restraint only gives back what it stored.
-ActiveEnergy active_energy_joint_restraints(const model::Model&) { return {}; }
+ActiveEnergy active_energy_joint_restraints(const model::Model&, const model::Data&) { return {}; }
 // No derived constants (`neutral_deg: hold` is resolved by the loader, load_joint_restraints.cpp).
 void fit_joint_restraints(model::Model&, const model::Data&, std::vector<FitProblem>&) {}
 

@@ -74,7 +74,7 @@ SiteContact contact(const model::SeatSpring& sp, const model::SeatSurface& surf,
 }  // namespace
 
 // Passive: springs on surfaces fixed in the vehicle.
-ActiveEnergy active_energy_seat(const model::Model&) { return {}; }
+ActiveEnergy active_energy_seat(const model::Model&, const model::Data&) { return {}; }
 void fit_seat(model::Model&, const model::Data&, std::vector<FitProblem>&) {}  // no derived constants
 
 void apply_seat(const model::Model& m, const model::State& s, model::Data& d) {

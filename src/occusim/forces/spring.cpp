@@ -44,9 +44,9 @@ void apply_spring(const model::Spring& s, model::Data& d) {
   const Vec3 f_a = T * u;  // on end a, towards b when in tension; end b gets -f_a
   if (s.end[0].on_body()) add_load(d.seg[static_cast<std::size_t>(s.end[0].segment)], a.p, f_a);
   if (s.end[1].on_body()) add_load(d.seg[static_cast<std::size_t>(s.end[1].segment)], b.p, -f_a);
-  d.element_out[s.channel_offset] = L;
-  d.element_out[s.channel_offset + 1] = T;
-  d.element_out.segment<3>(s.channel_offset + 2) = d.vehicle.R_IV.transpose() * f_a;
+  d.element_out[s.channels.length] = L;
+  d.element_out[s.channels.force] = T;
+  d.element_out.segment<3>(s.channels.force_on_from) = d.vehicle.R_IV.transpose() * f_a;
 }
 
 }  // namespace
@@ -64,8 +64,10 @@ double spring_energy(const model::Model& m, const model::Data& d) {
   return V;
 }
 
-// Passive, with a free length given in the file: nothing to inject, nothing to fit.
-ActiveEnergy active_energy_springs(const model::Model&) { return {}; }
+// Passive, but its free length is given, not fitted: a spring may start stretched, holding
+// spring_energy at t = 0, which it may give to the occupant.
+ActiveEnergy active_energy_springs(const model::Model& m, const model::Data& d) { return {spring_energy(m, d), 0.0}; }
+// Nothing to fit: the free length is given.
 void fit_springs(model::Model&, const model::Data&, std::vector<FitProblem>&) {}
 
 }  // namespace occusim::forces

@@ -24,6 +24,13 @@ struct SpringEnd {
   bool on_body() const { return segment >= 0; }
 };
 
+// Where a spring's channels are in Data::element_out (absolute indices, set by register_springs).
+struct SpringChannels {
+  int length = 0;         // L [m]
+  int force = 0;          // T [N], tension positive
+  int force_on_from = 0;  // first of 3: the force on end a, vehicle axes x, y, z [N]
+};
+
 struct Spring {
   std::string name;
   SpringEnd end[2];           // a (`from`) and b (`to`)
@@ -31,9 +38,7 @@ struct Spring {
   double stiffness = 0.0;     // [N/m], >= 0
   double damping = 0.0;       // [N s/m], >= 0
   bool tension_only = false;  // a strap: no force while L <= length, never a compression
-  // Channels (register_springs): length [m], force [N] (tension positive), then the force on end a
-  // in vehicle axes x, y, z [N] (end b gets its negative).
-  int channel_offset = 0;
+  SpringChannels channels;  // (register_springs; end b gets the negative of force_on_from)
 };
 
 }  // namespace occusim::model

@@ -17,7 +17,7 @@ void describe_springs(const model::Model& m, json& geometry) {
     out.push_back({{"name", s.name},
                    {"ends", ends},
                    {"length", s.length},
-                   {"force_channel", m.element_channels[static_cast<std::size_t>(s.channel_offset + 1)].name}});
+                   {"force_channel", m.element_channels[static_cast<std::size_t>(s.channels.force)].name}});
   }
   geometry["springs"] = std::move(out);
 }

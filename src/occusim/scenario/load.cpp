@@ -235,12 +235,13 @@ void fit_elements(Reader& r, const Scenario& sc, model::Model& m) {
 // The sections that refer to the bodies: force elements (model/element_types.hpp, in its order),
 // lab channels, injury, plots. The elements are fitted to the initial pose when all is well.
 void read_sections(Reader& r, const Field& root, Scenario& sc, bool fit) {
+  const std::size_t errors = r.error_count();  // before: not about the elements (a typo in `titel:`)
 #define OCCUSIM_READ(name, Storage, section, second, hint) detail::read_##name(r, root, sc.model);
   OCCUSIM_FORCE_ELEMENTS(OCCUSIM_READ)
 #undef OCCUSIM_READ
   detail::read_injury(r, root, sc.model, sc.injury);
   model::finalize_elements(sc.model);
-  if (fit && r.error_count() == 0) fit_elements(r, sc, sc.model);
+  if (fit && r.error_count() == errors) fit_elements(r, sc, sc.model);
   read_lab_channels(r, root, sc.model, sc.channels);
   detail::read_plots(r, root, sc.model, sc.channels, sc.plots);
 }
@@ -263,22 +264,40 @@ void read_sections_without_references(Reader& r, const Field& root, Scenario& sc
 
 // The site of every key and list item of the file (Scenario::key_sites), so that the checks made
 // after loading (the work limits, the belts fitted on the settled occupant) point into the file as
-// it was loaded. Nesting beyond kMaxSiteDepth and nodes beyond the first kMaxSites are not recorded
-// (their checks point at the file): an alias expands to its whole anchor each time it is used, so
-// a walk of a "billion laughs" file would never end.
+// it was loaded. The items of a list of scalars (a table row, a vector) are not recorded, nor
+// nesting beyond kMaxSiteDepth or nodes beyond the first kMaxSites (their checks point at the
+// file): an alias expands to its whole anchor each time it is used, so a walk of a "billion
+// laughs" file would never end. One pass over each map (Reader::optional per key would be
+// quadratic in a wide map).
 constexpr int kMaxSiteDepth = 32;
-constexpr std::size_t kMaxSites = 100000;
+constexpr std::size_t kMaxSites = 1000000;
+
+bool is_list_of_scalars(const YAML::Node& n) {
+  if (!n.IsSequence()) return false;
+  for (const auto& item : n)
+    if (!item.IsScalar()) return false;
+  return true;
+}
 
 void record_key_sites(Reader& r, const Field& f, std::map<std::string, Diagnostic>& sites, std::size_t& visited,
                       int depth) {
   if (depth > kMaxSiteDepth || ++visited > kMaxSites) return;
   if (!f.path.empty()) sites.emplace(f.path, r.site(f));
-  if (f.node.IsSequence()) {
-    for (const Field& item : r.items(f)) record_key_sites(r, item, sites, visited, depth + 1);
+  if (f.node.IsSequence() && !is_list_of_scalars(f.node)) {
+    std::size_t i = 0;
+    for (const auto& item : f.node) {
+      if (visited > kMaxSites) return;
+      const YAML::Mark mark = item.Mark().is_null() || item.IsNull() ? f.mark : item.Mark();  // as Reader::items
+      record_key_sites(r, Field{item, index_path(f.path, i++), mark}, sites, visited, depth + 1);
+    }
   } else if (f.node.IsMap()) {
-    for (const auto& kv : f.node)
-      if (kv.first.IsScalar())
-        if (const auto child = r.optional(f, kv.first.Scalar())) record_key_sites(r, *child, sites, visited, depth + 1);
+    for (const auto& kv : f.node) {
+      if (visited > kMaxSites) return;
+      if (!kv.first.IsScalar()) continue;
+      Field child{kv.second, child_path(f.path, kv.first.Scalar()), kv.second.Mark(), kv.first.Mark()};
+      if (child.node.IsNull() || child.mark.is_null()) child.mark = child.key_mark;
+      record_key_sites(r, child, sites, visited, depth + 1);
+    }
   }
 }
 

@@ -1,4 +1,4 @@
-// `planes:` and `contacts:` sections of a scenario -> model::Model::planes and ::contact_pairs
+// `planes:` and `contacts:` sections of a scenario -> model::Model::contacts (planes and pairs)
 // (see model/contact.hpp; every key is documented in docs/contact.md).
 #include <algorithm>
 #include <cmath>

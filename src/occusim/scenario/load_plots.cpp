@@ -1,5 +1,5 @@
 // `plots:` -> Scenario::plots (scenario.hpp PlotSpec), and the default figures of a scenario
-// without one. Channel names are checked against the model's channel list (output/channels.hpp),
+// without one. Channel names are checked against the model's channel list (sim/channels.hpp),
 // so a typo is a scenario error with file, line and key path, not an empty figure later.
 //
 //   plots:

@@ -14,14 +14,14 @@ namespace occusim::scenario::detail {
 
 namespace {
 
-void read_end(Reader& r, const Field& spring, const char* key, const model::Model& m, model::SpringEnd& out) {
+void read_spring_end(Reader& r, const Field& spring, const char* key, const model::Model& m, model::SpringEnd& out) {
   const auto f = r.required(spring, key);
   if (!f || !r.expect_map(*f)) return;
   r.check_keys(*f, {"vehicle", "segment", "point"});
   read_attachment_point(r, *f, m, out.segment, out.p);
 }
 
-bool read_spring(Reader& r, const Field& f, const model::Model& m, model::Spring& s) {
+bool read_spring_element(Reader& r, const Field& f, const model::Model& m, model::Spring& s) {
   if (!r.expect_map(f)) return false;
   const std::size_t errors = r.error_count();
   r.check_keys(f, {"name", "from", "to", "length", "stiffness", "damping", "tension_only"});
@@ -29,8 +29,8 @@ bool read_spring(Reader& r, const Field& f, const model::Model& m, model::Spring
     if (const auto name = read_channel_name(r, *n)) s.name = *name;
   for (const model::Spring& other : m.springs)
     if (!s.name.empty() && other.name == s.name) r.error(*r.optional(f, "name"), "duplicate spring name \"" + s.name + "\"");
-  read_end(r, f, "from", m, s.end[0]);
-  read_end(r, f, "to", m, s.end[1]);
+  read_spring_end(r, f, "from", m, s.end[0]);
+  read_spring_end(r, f, "to", m, s.end[1]);
   if (r.error_count() == errors && s.end[0].segment == s.end[1].segment)
     r.error(f, s.end[0].on_body() ? "both ends are on segment \"" + m.segments[s.end[0].segment].name +
                                         "\"; a spring within one rigid segment exerts no load"
@@ -51,7 +51,7 @@ void read_springs(Reader& r, const Field& root, model::Model& m) {
   if (!list || !r.expect_list(*list)) return;
   for (const Field& item : r.items(*list)) {
     model::Spring s;
-    if (read_spring(r, item, m, s)) m.springs.push_back(std::move(s));
+    if (read_spring_element(r, item, m, s)) m.springs.push_back(std::move(s));
   }
 }
 

@@ -11,7 +11,7 @@
 //   sqrt(T(t)) <= sqrt(T(0) + E_active) + sqrt(M/2) * (integral of A dt + 2 v_intrusion,max).
 // E_active is an allowance for energy the elements may inject or hold at t = 0: 1/2 M (3 m/s)^2
 // plus what each element type declares (forces::active_energy: 10 kN times each pretensioner's
-// retraction length), and v_intrusion the largest speed of a prescribed intrusion. A numerical blow-up grows T
+// retraction length, the energy of the springs at the start), and v_intrusion the largest speed of a prescribed intrusion. A numerical blow-up grows T
 // exponentially, so the check uses a factor kFactor = 10 above this bound (a physical run stays
 // below the bound itself) and is blind only to slow, bounded errors.
 #include <algorithm>
@@ -61,7 +61,7 @@ EnergyTotals relative_kinetic_energy(const model::Model& m, const model::Data& d
 
 void EnergyGuard::start(const model::Model& m, const model::Data& d, double t) {
   const double mass = m.total_mass();
-  const forces::ActiveEnergy active = forces::active_energy(m);
+  const forces::ActiveEnergy active = forces::active_energy(m, d);
   root_start = std::sqrt(relative_kinetic_energy(m, d).total + 0.5 * mass * kActiveSpeed * kActiveSpeed + active.energy);
   speed = 2.0 * active.intrusion_speed;
   half_mass_root = std::sqrt(0.5 * mass);

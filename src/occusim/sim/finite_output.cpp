@@ -1,6 +1,6 @@
 // Every output sample is finite, or the run stops (issue 18, item 5): a belt anchor at 1e308 gave
 // inf and nan columns in a run marked complete. The check reads what sim::sample() turns into
-// channels (output/channels.cpp): the vehicle's motion, each segment's pose, velocities and
+// channels (sim/channels.cpp): the vehicle's motion, each segment's pose, velocities and
 // accelerations, the joint loads and the force elements' channels.
 #include <string>
 

@@ -69,9 +69,11 @@ std::vector<forces::FitProblem> refit_slack_belts(model::Model& m, const model::
 
 // The context of a problem found on the settled occupant.
 void on_settled_occupant(std::vector<forces::FitProblem>& problems) {
-  for (forces::FitProblem& p : problems)
-    p.message += " (fitted on the settled occupant, settle.fit_belts): give a shorter length, or settle.fit_belts: "
-                 "false to fit the belt on the initial posture";
+  for (forces::FitProblem& p : problems) {
+    p.message += " (fitted on the settled occupant, settle.fit_belts)";
+    if (p.key.ends_with(".pretensioner.length"))
+      p.message += ": give a shorter length, or settle.fit_belts: false to fit the belt on the initial posture";
+  }
 }
 
 bool any_pretension(const model::Model& m) {
