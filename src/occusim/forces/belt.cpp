@@ -20,13 +20,7 @@ Vec3 unit_or_zero(const Vec3& v) {
   return n > kMinStretch ? Vec3(v / n) : Vec3::Zero();
 }
 
-Vec3 point_position(const model::BeltPoint& pt, const model::Data& d) {
-  if (pt.on_body()) {
-    const auto& sd = d.seg[pt.segment];
-    return sd.p_IG + sd.R_IK * pt.p;
-  }
-  return d.vehicle.p_IV + d.vehicle.R_IV * pt.p;
-}
+Vec3 point_position(const model::BeltPoint& pt, const model::Data& d) { return attachment_position(pt.segment, pt.p, d); }
 
 // Last slope of a table (the extension beyond its last point).
 double last_slope(const model::Table& t) {
@@ -102,13 +96,7 @@ void apply_belt(const model::Belt& b, const model::State& s, model::Data& d) {
 }  // namespace
 
 BeltPointMotion belt_point_motion(const model::BeltPoint& pt, const model::Data& d) {
-  const Vec3 p = point_position(pt, d);
-  if (pt.on_body()) {
-    const auto& sd = d.seg[pt.segment];
-    return {p, sd.v_IG + sd.w_IK.cross(p - sd.p_IG)};
-  }
-  const auto& veh = d.vehicle;
-  return {p, veh.v_IV + veh.w_IV.cross(p - veh.p_IV)};
+  return attachment_motion(pt.segment, pt.p, d);
 }
 
 double belt_segment_length(const model::Belt& b, const model::Data& d, int i) {

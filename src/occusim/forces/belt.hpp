@@ -3,6 +3,7 @@
 
 #include "occusim/math/types.hpp"
 #include "occusim/model/belt.hpp"
+#include "occusim/forces/attachment.hpp"
 #include "occusim/forces/elements.hpp"
 #include "occusim/model/data.hpp"
 #include "occusim/model/model.hpp"
@@ -14,12 +15,8 @@ namespace occusim::forces {
 // rates of its internal states into d.wdot. Requires kinematics(). Allocates nothing.
 // (apply_belts(m, s, d) is declared by the element list in forces/elements.hpp.)
 
-// Position and velocity of a belt point in R, inertial axes (requires kinematics):
-//   body point:    p = p_IG + R_IK p_K,  v = v_IG + w_IK x (p - p_IG)
-//   vehicle point: p = p_IV + R_IV p_V,  v = v_IV + w_IV x (p - p_IV)
-struct BeltPointMotion {
-  Vec3 p, v;
-};
+// Position and velocity of a belt point in R, inertial axes (forces/attachment.hpp; requires kinematics).
+using BeltPointMotion = PointMotion;
 BeltPointMotion belt_point_motion(const model::BeltPoint& pt, const model::Data& d);
 
 // Length of the webbing through all its points at the pose in d [m] (requires kinematics).

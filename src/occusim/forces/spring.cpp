@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "occusim/forces/attachment.hpp"
 #include "occusim/forces/contact.hpp"
 
 namespace occusim::forces {
@@ -12,21 +13,7 @@ namespace {
 // Below this the spring has no direction and carries no force [m].
 constexpr double kMinSpringLength = 1e-12;
 
-struct EndMotion {
-  Vec3 p, v;  // position and velocity in R
-};
-
-// p = p_IG + R_IK p_K, v = v_IG + w_IK x (p - p_IG); a vehicle point: the same with the vehicle.
-EndMotion end_motion(const model::SpringEnd& e, const model::Data& d) {
-  if (e.on_body()) {
-    const auto& sd = d.seg[static_cast<std::size_t>(e.segment)];
-    const Vec3 p = sd.p_IG + sd.R_IK * e.p;
-    return {p, body_point_velocity(sd, p)};
-  }
-  const auto& veh = d.vehicle;
-  const Vec3 p = veh.p_IV + veh.R_IV * e.p;
-  return {p, veh.v_IV + veh.w_IV.cross(p - veh.p_IV)};
-}
+PointMotion end_motion(const model::SpringEnd& e, const model::Data& d) { return attachment_motion(e.segment, e.p, d); }
 
 // The axial force T of (S1) [N], tension positive, at length L and rate L_dot.
 double axial_force(const model::Spring& s, double L, double L_dot) {
@@ -36,7 +23,7 @@ double axial_force(const model::Spring& s, double L, double L_dot) {
 }
 
 void apply_spring(const model::Spring& s, model::Data& d) {
-  const EndMotion a = end_motion(s.end[0], d), b = end_motion(s.end[1], d);
+  const PointMotion a = end_motion(s.end[0], d), b = end_motion(s.end[1], d);
   const Vec3 r = b.p - a.p;
   const double L = r.norm();
   const Vec3 u = L > kMinSpringLength ? Vec3(r / L) : Vec3::Zero();
